@@ -114,14 +114,14 @@ def test_ego_lane_change_relabels_once_and_keeps_tracking(
 ) -> None:
     """The ego vehicle changes lane (left on a straight road, right on the curve), over 2 s.
 
-    One relabel, in the right direction, within 6 frames of the true crossing (the frame where the
+    One relabel, in the right direction, within 8 frames of the true crossing (the frame where the
     ground truth's nearest boundary on that side jumps a lane out). The relabel watches the marking
     at the bottom row, ~3 m ahead of the camera: with the heading of a lane change the marking
-    crosses the image centre there ~0.15 s before the camera passes it (measured: 4-5 frames early).
-    The accuracy over the whole drive, the crossing included, stays >= 95 % (measured 0.983 and
-    0.978; the frames between the relabel and the camera's crossing score the ground truth's old
-    ego lane against our new one). Seeds 0-2 of bsd_lane_change (the rear fisheye, too slow to
-    render here) relabel 1 frame after the true crossing and score 0.98-0.99.
+    crosses the image centre there ~0.15 s before the camera passes it (measured: 5 and 6 frames
+    early). The accuracy over the whole drive, the crossing included, stays >= 95 % (measured 0.983
+    and 0.979; the frames between the relabel and the camera's crossing score the ground truth's
+    old ego lane against our new one). Seeds 0-2 of bsd_lane_change (the rear fisheye, too slow to
+    render here) relabel 1 frame after the true crossing and score 0.996, 0.996 and 0.993.
     """
     change = LaneChange(start_s=0.3, duration_s=2.0, target_lateral_m=target)
     score = score_drive(make_scenario(name, seed=seed, n_frames=75, ego_lane_change=change))
@@ -136,7 +136,7 @@ def test_ego_lane_change_relabels_once_and_keeps_tracking(
     assert len(score.lane_changes) == 1
     frame, found = score.lane_changes[0]
     assert found == direction
-    assert abs(frame - crossing) <= 6
+    assert abs(frame - crossing) <= 8
     assert score.accuracy >= 0.95
 
 

@@ -57,6 +57,10 @@ frame to frame. Choices, departures and their reasons:
   a lateral road offset of D metres is, in a pinhole image of a straight road, x + D s(y) with
   s(y) = f_x (cos(p) (y - c_y) / f_y + sin(p)) / h the row's pixels per metre, linear in y, so
   every prediction is again a cubic.
+* innovation gate: a fit whose Mahalanobis distance from the prediction exceeds ``gate_chi2``
+  (chi^2, 4 dof) is not used, the boundary coasts. Without it, after a lane change a dashed
+  adjacent boundary took a 7-point fit 12 px off, its d_c widened its window, and it locked onto
+  the road edge a lane further out (the rear fisheye's bsd_lane_change seed 0: 0.83 -> 0.996).
 * lost: a boundary not measured for more than ``N_lost`` frames is dropped (``coasted`` until
   then); with both ego boundaries gone the whole lower image is searched again. While it coasts
   it moves as its measured neighbour moved (lanes are parallel: a lateral move or a turn shifts
@@ -125,6 +129,7 @@ class FitParams:
     lane_width_m: float = 3.5  # lane width (centre to centre) before any is measured, m
     width_alpha: float = 0.2  # weight of a new measurement in the marking/lane width averages
     min_separation_m: float = 1.2  # two boundaries closer than this are one marking, m
+    gate_chi2: float = 18.5  # innovation gate, chi^2 with 4 dof (18.5: p = 0.001)
     frame_interval_s: float = 1.0 / 30.0  # dt when the caller gives none, s
     draw_distance_m: float = 80.0  # the boundaries' polylines reach this far ahead, m
 
@@ -148,6 +153,8 @@ class FitParams:
             raise ValueError(f"width_alpha must be in (0, 1], got {self.width_alpha}")
         if self.marking_width_m <= 0 or self.lane_width_m <= 0 or self.min_separation_m < 0:
             raise ValueError("marking_width_m and lane_width_m must be positive, min_separation_m >= 0")
+        if self.gate_chi2 <= 0:
+            raise ValueError(f"gate_chi2 must be positive, got {self.gate_chi2}")
         if self.frame_interval_s <= 0:
             raise ValueError(f"frame_interval_s must be positive, got {self.frame_interval_s}")
         if self.draw_distance_m <= 0:
@@ -696,6 +703,22 @@ class LaneFitter:
         h = np.concatenate([v, np.zeros((len(fits), 4, 2))], axis=2)
         return z, r, h
 
+    def _gate(self, good: list[int], zs: np.ndarray, rs: np.ndarray, hs: np.ndarray) -> set[int]:
+        """Innovation gate: the role indices whose measurement is farther from its track's prediction
+        than ``gate_chi2`` (Mahalanobis, chi^2 with 4 dof). Roles without a track pass."""
+        tracked = [(j, k) for j, k in enumerate(good) if ROLES[k] in self._tracks]
+        if not tracked:
+            return set()
+        rows = [j for j, _ in tracked]
+        kfs = [self._tracks[ROLES[k]].kf for _, k in tracked]
+        x = np.stack([kf.x for kf in kfs])
+        p = np.stack([kf.P for kf in kfs])
+        h = hs[rows]
+        innovation = zs[rows] - h @ x
+        s = h @ p @ np.swapaxes(h, 1, 2) + rs[rows]
+        d2 = (np.swapaxes(innovation, 1, 2) @ np.linalg.solve(s, innovation))[:, 0, 0]
+        return {k for (_, k), d in zip(tracked, d2, strict=True) if d > self.params.gate_chi2}
+
     def _follow_neighbours(self, measured: set[str]) -> None:
         """Move each boundary not measured this frame as its measured neighbour moved.
 
@@ -815,8 +838,10 @@ class LaneFitter:
         fits = fit_cubics([(t[i], inner_u[i, 0], thr[i]) for i in parts], starts, p, self._uniforms)
         derived: dict[str, tuple[np.ndarray, np.ndarray]] | None = None
         good = [k for k, f in enumerate(fits) if f is not None]
+        rejected: set[int] = set()
         if good:
             zs, rs, hs = self._measurements([fits[k] for k in good])
+            rejected = self._gate(good, zs, rs, hs)
         for k, role in enumerate(ROLES):
             fit = fits[k]
             track = self._tracks.get(role)
@@ -837,9 +862,14 @@ class LaneFitter:
                 else:
                     continue
                 track = self._tracks[role] = self._new_track(prior, cov, width)
+            j = good.index(k)
+            if k in rejected:
+                # Too far from the prediction for its uncertainty: another marking, or a few stray
+                # pairs; the boundary coasts this frame instead.
+                track.frames_unmeasured += 1
+                continue
             track.miss = track.prior - fit.coefficients
             track.miss_range = fit.t_range
-            j = good.index(k)
             track.kf.update(zs[j], R=rs[j], H=hs[j])
             track.frames_unmeasured = 0
             track.age += 1

@@ -35,17 +35,18 @@ Choices where the paper is vague or, on our data, wrong:
   towards the edges is covered, with a floor of ``w_floor_px`` (the [-1, 0, 1] kernel puts the
   two edges of a 1 px line 2 px apart) and a pixel of slack either side. The same parameters run
   at 640x360, 960x540 and 1280x720 (tests/test_lanes.py).
-* C_d is in metres on the road (converted per row like the width), not pixels, for the same
-  reason; a boundary just found, or only predicted from the ego lane, gets the wider ``C_d_seed``
-  (its prediction has not been checked against a measurement yet); W_d is capped at
-  ``W_d_max_m``.
+* C_d is in metres on the road, not pixels, for the same reason, converted where the boundary is
+  predicted (row and column: a fisheye's road is compressed towards the image sides); a boundary
+  just found, or only predicted from the ego lane, gets the wider ``C_d_seed`` (its prediction has
+  not been checked against a measurement yet); W_d is capped at ``W_d_max_m``.
 * edge threshold: max(edge_floor, edge_factor x the edge_percentile-th percentile of
   edge_strength over the searched rows), one value per frame. Markings cover a few percent of a
   row, so the percentile follows the asphalt texture and the sensor noise (contrast, blur, fog),
   and the floor stops a flat image from turning noise into edges.
 * only every ``row_step``-th row is searched: 2 for a 360-row image, and the step grows with the
   height (4 at 720 rows) so the same road rows are searched at every resolution and the cost
-  grows with the width only (tests/test_lanes.py::test_speed_at_1280x720).
+  grows with the width only (bench/bench_bsd.py times the stage; ~3.2 ms per 1280x720 frame, all
+  of LaneTracker.update, on the project's 2-core machine).
 * rows: from the row ``far_distance_m`` (35 m) ahead to the bottom; beyond it a marking is under
   2 px wide and the pairs are mostly noise.
 * edges are located to sub-pixel precision (the parabola through the gradient peak and its two
@@ -204,18 +205,29 @@ class MarkingGeometry:
         hi = np.nanmax(np.where(np.isfinite(per_m), per_m, np.nan), axis=1)
         self.px_per_m = per_m[:, _GEOMETRY_COLUMNS // 2]
         self.px_per_m = np.where(np.isfinite(self.px_per_m), self.px_per_m, lo)
+        # Per row and sampled column (a fisheye compresses the road towards the image sides).
+        self._per_m_columns = np.where(np.isfinite(per_m), per_m, lo[:, None])
+        self._column_step = (w - 2.0) / (_GEOMETRY_COLUMNS - 1)
+        self._row_index = np.arange(self.rows.size)
         # One pixel of slack either side: anti-aliasing and the kernel blur the edges.
         self.w_min = np.maximum(params.w_floor_px, lo * params.marking_width_min_m - 1.0)
         self.w_max = np.maximum(params.w_floor_px + 1.0, hi * params.marking_width_max_m + 1.0)
         self.distance = z_centre[self.rows]
-        self._margins: dict[tuple[float, float], np.ndarray] = {}
 
-    def margin_px(self, metres: float, minimum: float) -> np.ndarray:
-        """A lateral road distance in pixels on each sampled row (centre column)."""
-        key = (metres, minimum)
-        if key not in self._margins:
-            self._margins[key] = np.maximum(minimum, metres * self.px_per_m)
-        return self._margins[key]
+    def px_per_m_at(self, x: np.ndarray) -> np.ndarray:
+        """Pixels per metre across the road on the searched rows at columns x, (R,) or (K, R); NaN at NaN."""
+        x = np.asarray(x, dtype=np.float64)
+        # Linear interpolation between the sampled columns (NaN rows look at column 0, then NaN out).
+        f = np.minimum(
+            np.maximum(np.where(np.isnan(x), 0.0, x) / self._column_step, 0.0), _GEOMETRY_COLUMNS - 1.0
+        )
+        i = np.minimum(f.astype(np.int64), _GEOMETRY_COLUMNS - 2)
+        w = f - i
+        per_m = (
+            self._per_m_columns[self._row_index, i] * (1.0 - w)
+            + self._per_m_columns[self._row_index, i + 1] * w
+        )
+        return np.where(np.isnan(x), np.nan, per_m)
 
 
 @dataclass(frozen=True)

@@ -53,16 +53,27 @@ class LaneResult:
     vanishing: VanishingPoint
 
 
-def search_window(pred: Prediction, geometry: MarkingGeometry, params: MarkingParams) -> SearchWindow:
-    """Formula 2's window around one prediction (given on the searched rows)."""
-    c_d = geometry.margin_px(params.C_d_seed if pred.young else params.C_d, params.C_d_min_px)
-    cap = geometry.margin_px(params.W_d_max_m, params.C_d_min_px)
-    half = np.minimum(window_half_width(pred.d_c, pred.d_Kp, c_d), cap)
+def search_windows(
+    preds: dict[str, Prediction], geometry: MarkingGeometry, params: MarkingParams
+) -> dict[str, SearchWindow]:
+    """Formula 2's window around each prediction (given on the searched rows), all roles at once."""
+    if not preds:
+        return {}
+    roles = list(preds)
+    x = np.stack([preds[r].x for r in roles])  # (K, R)
+    d_c = np.stack([preds[r].d_c for r in roles])
+    d_kp = np.stack([preds[r].d_Kp for r in roles])
+    margin = np.array([params.C_d_seed if preds[r].young else params.C_d for r in roles])[:, None]
+    # Metres on the road to pixels where each boundary is predicted (the row and the column).
+    per_m = geometry.px_per_m_at(x)
+    c_d = np.maximum(params.C_d_min_px, margin * per_m)
+    cap = np.maximum(params.C_d_min_px, params.W_d_max_m * per_m)
+    half = np.minimum(window_half_width(d_c, d_kp, c_d), cap)
     # Rows where the window lies wholly outside the image are not searched.
-    x = pred.x
     with np.errstate(invalid="ignore"):
         x = np.where((x + half >= 0) & (x - half <= geometry.camera.width - 1), x, np.nan)
-    return SearchWindow(geometry.rows, x, np.where(np.isfinite(x), half, np.nan))
+    half = np.where(np.isfinite(x), half, np.nan)
+    return {r: SearchWindow(geometry.rows, x[k], half[k]) for k, r in enumerate(roles)}
 
 
 class LaneTracker:
@@ -95,7 +106,7 @@ class LaneTracker:
         return LaneResult(markings, fits, self.vanishing.update(fits))
 
     def _windows(self, preds: dict[str, Prediction]) -> dict[str, SearchWindow]:
-        return {role: search_window(pred, self.geometry, self.params) for role, pred in preds.items()}
+        return search_windows(preds, self.geometry, self.params)
 
     def _seed_passes(
         self, gray: np.ndarray, seed: LaneMarkings, fits: LaneFits
