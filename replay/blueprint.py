@@ -25,8 +25,14 @@ def series_view(name: str, contents: list[str]) -> rrb.TimeSeriesView:
     return rrb.TimeSeriesView(name=name, contents=contents)
 
 
-def build_blueprint(variants: dict[str, tuple[Stack, list[str]]], with_ground_truth: bool) -> rrb.Blueprint:
-    """``variants`` maps each variant name to its stack and its stage names in pipeline order."""
+def build_blueprint(
+    variants: dict[str, tuple[Stack, list[str]]],
+    with_ground_truth: bool,
+    extra_series: list[rrb.View] | None = None,
+    summary: str | None = None,
+) -> rrb.Blueprint:
+    """``variants`` maps each variant name to its stack and its stage names in pipeline order;
+    ``extra_series`` (the run's markers) and ``summary`` (a markdown TextDocument) get their tabs."""
     columns = [
         stack.variant_column(name, stages, with_ground_truth) for name, (stack, stages) in variants.items()
     ]
@@ -43,7 +49,15 @@ def build_blueprint(variants: dict[str, tuple[Stack, list[str]]], with_ground_tr
         # One path per stage: the query language has no "**" inside a path.
         events += [f"/{name}/{stage}/events" for stage in stages]
     series.append(rrb.TextLogView(name="Events", contents=events))
-    layout = rrb.Horizontal(rrb.Horizontal(*columns), rrb.Vertical(*series), column_shares=[2, 1])
+    side: rrb.Container = rrb.Vertical(*series)
+    if extra_series or summary:
+        tabs: list[rrb.Container | rrb.View] = [rrb.Vertical(*series, name="Signals")]
+        if extra_series:
+            tabs.append(rrb.Vertical(*extra_series, name="Markers"))
+        if summary:
+            tabs.append(rrb.TextDocumentView(name="Summary", origin=summary))
+        side = rrb.Tabs(*tabs)
+    layout = rrb.Horizontal(rrb.Horizontal(*columns), side, column_shares=[2, 1])
     # The side panels start collapsed: at 1920x1080 the views need the width (one click opens them).
     return rrb.Blueprint(
         layout,

@@ -1,4 +1,4 @@
-"""The ``replay`` command: run, synth, import.
+"""The ``replay`` command: run, eval, compare, report, sweep, synth, import.
 
 Bad input ends in one line on stderr naming the file and what is wrong, and exit code 2.
 """
@@ -7,6 +7,7 @@ from __future__ import annotations
 
 import argparse
 import os
+import re
 import sys
 from collections.abc import Callable, Iterator, Sequence
 from contextlib import contextmanager
@@ -17,6 +18,8 @@ from replay.errors import InputError
 BUNDLED_RECORDINGS = Path(__file__).resolve().parent.parent / "recordings"
 DEFAULT_RECORDING = "synth_shaky.mcap"
 DEFAULT_OUTPUT_DIR = Path("out")
+# The headline: the paper's two configurations of seed 000, side by side.
+DEFAULT_VARIANTS = ("original", "improved")
 
 
 def _frame_range(text: str) -> tuple[int, int | None]:
@@ -45,7 +48,7 @@ def build_parser() -> argparse.ArgumentParser:
         action="append",
         dest="variants",
         metavar="FILE",
-        help="variant TOML file or bundled name (repeatable; default: 'default')",
+        help="variant TOML file or bundled name (repeatable; default: original and improved)",
     )
     run.add_argument(
         "-o",
@@ -82,6 +85,66 @@ def build_parser() -> argparse.ArgumentParser:
     imp.add_argument("--camera", type=Path, help="camera TOML (default: sidecar or a 60 degree estimate)")
     imp.add_argument("-o", "--output", type=Path, required=True)
     imp.add_argument("--frames", type=_frame_range, default=(0, None), metavar="A:B")
+    ev = commands.add_parser("eval", help="score runs or recordings against the truth or labels")
+    ev.add_argument("inputs", nargs="+", type=Path, help=".rrd runs, or recordings (run first)")
+    ev.add_argument(
+        "--labels",
+        type=Path,
+        action="append",
+        default=[],
+        metavar="FILE",
+        help="collision CSV (clip,collision_frame), TuSimple JSON lines, MOTChallenge CSV; repeatable",
+    )
+    ev.add_argument(
+        "--variant",
+        action="append",
+        dest="variants",
+        metavar="FILE",
+        help="variants to run recordings through (default: original and improved)",
+    )
+    ev.add_argument("--csv", type=Path, help="write the per-clip rows as CSV")
+    ev.add_argument("--json", type=Path, help="write the rows and totals as JSON")
+    ev.add_argument("--plot", type=Path, metavar="DIR", help="write PNG plots (matplotlib)")
+    ev.add_argument("--keep", type=Path, metavar="DIR", help="keep the runs of recordings here")
+    cmp = commands.add_parser("compare", help="merge two runs of one drive into one side-by-side .rrd")
+    cmp.add_argument("a", type=Path)
+    cmp.add_argument("b", type=Path)
+    cmp.add_argument("-o", "--output", type=Path, required=True)
+    cmp.add_argument("--names", default="a,b", help="suffixes for clashing variant names (default a,b)")
+    rep = commands.add_parser(
+        "report", help="a self-contained bug-report .rrd of a slice, or --reproduce one"
+    )
+    rep.add_argument("recording", nargs="?", type=Path)
+    rep.add_argument("--frames", type=_frame_range, metavar="A:B", help="the slice to report")
+    rep.add_argument(
+        "--variant",
+        action="append",
+        dest="variants",
+        metavar="FILE",
+        help="variants (default: original and improved); with --reproduce, replaces the one of its name",
+    )
+    rep.add_argument("--note", default="", help="what is wrong, in the reporter's words")
+    rep.add_argument("--camera", type=Path, help="camera TOML overriding the recording's calibration")
+    rep.add_argument(
+        "-o", "--output", type=Path, help="the report .rrd (default out/<drive>_<A>-<B>_report.rrd)"
+    )
+    rep.add_argument("--reproduce", type=Path, metavar="REPORT.rrd", help="run a report again and compare")
+    sw = commands.add_parser("sweep", help="run a parameter grid over recordings, ranked by an eval metric")
+    sw.add_argument("recordings", nargs="+", type=Path)
+    sw.add_argument("--variant", required=True, metavar="FILE", help="the variant to vary")
+    sw.add_argument(
+        "--set",
+        action="append",
+        dest="settings",
+        default=[],
+        metavar="STAGE.PARAM=V1,V2",
+        help="values to try (repeatable: the grid is every combination)",
+    )
+    sw.add_argument("--metric", default="in_time", help="eval column to rank by (default in_time)")
+    sw.add_argument(
+        "--csv", type=Path, default=Path("out/sweep.csv"), help="table as CSV (default out/sweep.csv)"
+    )
+    sw.add_argument("-j", "--jobs", type=int, help="processes (default: one per core)")
     return parser
 
 
@@ -91,11 +154,21 @@ def main(argv: Sequence[str] | None = None) -> int:
     command = args.command or "run"
     if args.command is None:
         args = parser.parse_args(["run", *(argv or [])])
+    # The command that reproduces this run, recorded in its manifest.
+    args.argv = list(argv) if argv is not None else sys.argv[1:]
     try:
         if command == "run":
             return _run(args)
         if command == "synth":
             return _synth(args)
+        if command == "eval":
+            return _eval(args)
+        if command == "compare":
+            return _compare(args)
+        if command == "report":
+            return _report(args)
+        if command == "sweep":
+            return _sweep(args)
         return _import(args)
     except InputError as exc:
         print(f"replay: error: {exc}", file=sys.stderr)
@@ -112,7 +185,7 @@ def _run(args: argparse.Namespace) -> int:
     from replay.variants import load_variant
 
     paths = [Path(p) for p in args.recordings] or [BUNDLED_RECORDINGS / DEFAULT_RECORDING]
-    variants = [load_variant(v) for v in (args.variants or ["improved"])]
+    variants = [load_variant(v) for v in (args.variants or list(DEFAULT_VARIANTS))]
     names = [v.name for v in variants]
     if len(set(names)) != len(names):
         raise InputError(variants[0].source, f"two variants share a name: {', '.join(names)}")
@@ -151,7 +224,15 @@ def _run(args: argparse.Namespace) -> int:
             total = max(0, min(total, stop if stop is not None else total) - start)
         with _progress_bar(total, recording.name, disabled=args.no_progress) as progress:
             summary = run_recording(
-                recording, variants, output, start=start, stop=stop, live=live, progress=progress
+                recording,
+                variants,
+                output,
+                start=start,
+                stop=stop,
+                live=live,
+                progress=progress,
+                command=["replay", *args.argv],
+                camera_toml=args.camera.read_text() if args.camera is not None else None,
             )
         if summary.frames == 0:
             print(
@@ -165,10 +246,25 @@ def _run(args: argparse.Namespace) -> int:
             + (f"\n  live at: {summary.live_url}" if summary.live_url else ""),
             file=sys.stderr,
         )
+        if summary.score is not None:
+            print(_markers_text(summary.score), file=sys.stderr)
         if summary.interrupted:
             status = 130
             break
     return status
+
+
+def _markers_text(score: object) -> str:
+    from replay.markers import format_table, marker_lines, rows
+
+    lines = ["  markers (alarms and detections against the truth; where variants disagree):"]
+    lines += ["    " + line for line in format_table(rows(score)).splitlines()]  # type: ignore[arg-type]
+    marks = marker_lines(score)  # type: ignore[arg-type]
+    for frame, text, _ in marks[:12]:
+        lines.append(f"    frame {frame}: {text}")
+    if len(marks) > 12:
+        lines.append(f"    ... {len(marks) - 12} more in the recording's Markers log")
+    return "\n".join(lines)
 
 
 @contextmanager
@@ -185,6 +281,126 @@ def _progress_bar(total: int | None, label: str, disabled: bool) -> Iterator[Cal
         leave=False,
     ) as bar:
         yield lambda count: bar.update(count - bar.n)
+
+
+def _eval(args: argparse.Namespace) -> int:
+    from replay.evaluate import evaluate, print_tables, write_csv, write_json, write_plots
+    from replay.labels import load_labels
+
+    labels = load_labels(args.labels)
+    for path in args.inputs:
+        if not path.exists():
+            raise InputError(path, "file not found")
+    evaluation = evaluate(
+        args.inputs,
+        labels,
+        args.variants,
+        workdir=args.keep,
+        on_run=lambda p: print(f"scoring {p}", file=sys.stderr),
+    )
+    print(print_tables(evaluation))
+    if args.csv:
+        write_csv(evaluation.table, args.csv)
+    if args.json:
+        write_json(evaluation, args.json)
+    if args.plot:
+        for path in write_plots(evaluation, args.plot):
+            print(f"wrote {path}", file=sys.stderr)
+    return 0
+
+
+def _compare(args: argparse.Namespace) -> int:
+    from replay.compare import compare_runs
+
+    suffixes = tuple(x.strip() for x in args.names.split(","))
+    if len(suffixes) != 2 or not all(re.match(r"^[A-Za-z0-9_]+$", x) for x in suffixes):
+        print(f"replay: error: --names needs two suffixes like a,b; got {args.names!r}", file=sys.stderr)
+        return 2
+    manifest, score = compare_runs(args.a, args.b, args.output, suffixes)  # type: ignore[arg-type]
+    names = ", ".join(v.name for v in manifest.variants)
+    print(f"{manifest.recording_name}: {names} on one timeline\n  wrote {args.output}", file=sys.stderr)
+    print(_markers_text(score), file=sys.stderr)
+    return 0
+
+
+def _report(args: argparse.Namespace) -> int:
+    from replay.report import reproduce, settle_frames
+
+    if args.reproduce is not None:
+        replacements = [Path(v) for v in args.variants or []]
+        manifest, difference = reproduce(args.reproduce, replacements)
+        if difference is None:
+            print(
+                f"identical: {args.reproduce} reproduced from {manifest.recording}, frames "
+                f"{manifest.start}:{manifest.stop if manifest.stop is not None else ''}"
+            )
+            return 0
+        where = "static data" if difference.frame is None else f"frame {difference.frame}"
+        detail = f"{difference.entity} ({difference.component}): {difference.detail}"
+        print(f"differs: first at {where}, entity {detail}")
+        return 1
+    from replay.readers import open_recording
+    from replay.runner import run_recording
+    from replay.stacks import get_stack
+    from replay.variants import load_variant
+
+    if args.recording is None or args.frames is None:
+        print(
+            "replay: error: report needs RECORDING and --frames A:B (or --reproduce REPORT.rrd)",
+            file=sys.stderr,
+        )
+        return 2
+    start, stop = args.frames
+    if stop is None:
+        print("replay: error: --frames needs an end for a report (A:B)", file=sys.stderr)
+        return 2
+    variants = [load_variant(v) for v in (args.variants or list(DEFAULT_VARIANTS))]
+    recording = open_recording(args.recording, args.camera)
+    settle = settle_frames([get_stack(v.stack).settle_s for v in variants if v.stack], recording.fps or 30.0)
+    first = max(0, start - settle)
+    output = args.output or DEFAULT_OUTPUT_DIR / f"{recording.name}_{start}-{stop}_report.rrd"
+    summary = run_recording(
+        recording,
+        variants,
+        output,
+        start=first,
+        stop=stop,
+        command=["replay", *args.argv],
+        note=args.note,
+        report_frames=(start, stop),
+        camera_toml=args.camera.read_text() if args.camera is not None else None,
+    )
+    size = output.stat().st_size / 2**20
+    print(
+        f"{recording.name}: report of frames {start}:{stop} (from frame {first}: {start - first} frames "
+        f"to settle) in {summary.seconds:.1f} s\n  wrote {output} ({size:.1f} MiB)\n"
+        f"  reproduce with: replay report --reproduce {output}",
+        file=sys.stderr,
+    )
+    return 130 if summary.interrupted else 0
+
+
+def _sweep(args: argparse.Namespace) -> int:
+    from replay.evaluate import write_csv
+    from replay.markers import format_table
+    from replay.sweep import aggregate, parse_setting, rank, sweep
+    from replay.variants import load_variant
+
+    variant = load_variant(args.variant)
+    if not args.settings:
+        print("replay: error: sweep needs at least one --set stage.param=v1,v2", file=sys.stderr)
+        return 2
+    settings = [parse_setting(s, variant.source) for s in args.settings]
+    for path in args.recordings:
+        if not path.exists():
+            raise InputError(path, "file not found")
+    table, keys = sweep(args.recordings, variant, settings, args.jobs)
+    ranked = rank(aggregate(table, keys), args.metric)
+    print(format_table(ranked))
+    write_csv(ranked, args.csv)
+    write_csv(table, args.csv.with_name(args.csv.stem + "_per_recording.csv"))
+    print(f"wrote {args.csv} (ranked by {args.metric}) and its per-recording rows", file=sys.stderr)
+    return 0
 
 
 def _synth(args: argparse.Namespace) -> int:

@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import hashlib
+import json
 import signal
 import sys
 import time
@@ -16,6 +17,9 @@ import rerun as rr
 
 from replay.blueprint import build_blueprint
 from replay.frames import Recording
+from replay.manifest import INFO_ENTITY, PROPERTY, RunManifest, make_manifest, manifest_markdown
+from replay.markers import RunScore, score_run
+from replay.markers_log import log_markers, marker_views
 from replay.pipeline import Pipeline
 from replay.rerun_log import (
     GroundTruthLogger,
@@ -24,9 +28,11 @@ from replay.rerun_log import (
     log_ground_truth_styles,
     set_frame_time,
 )
+from replay.signals import TRUTH_PROPERTY
 from replay.variants import Variant
 
 APPLICATION_ID = "adas_replay"
+SUMMARY_ENTITY = "/markers/summary"
 LiveMode = Literal["spawn", "serve-web", "connect"]
 
 
@@ -45,6 +51,7 @@ class RunSummary:
     seconds: float
     interrupted: bool
     live_url: str | None = None
+    score: RunScore | None = None  # the markers: alarms and detections against the truth, disagreements
 
     @property
     def fps(self) -> float:
@@ -129,18 +136,45 @@ def run_recording(
     stop: int | None = None,
     live: LiveSink | None = None,
     progress: Callable[[int], None] | None = None,
+    command: list[str] | None = None,
+    note: str = "",
+    report_frames: tuple[int, int] | None = None,
+    camera_toml: str | None = None,
 ) -> RunSummary:
-    """Replay ``recording`` through every variant, logging frames, ground truth and stage results.
+    """Replay ``recording`` through every variant, logging frames, ground truth and stage results,
+    the run's manifest (``replay.manifest``) and, at the end, its markers (``replay.markers``).
 
     Ctrl-C or SIGTERM stops early and still finishes a readable .rrd of the frames processed.
     """
     # Builds and checks every stage before any output.
     pipelines = [Pipeline(v, recording.camera) for v in variants]
     with_truth = recording.has_ground_truth
+    members = {p.variant.name: (p.stack, p.stage_names) for p in pipelines}
     blueprint = build_blueprint(
-        {p.variant.name: (p.stack, p.stage_names) for p in pipelines}, with_ground_truth=with_truth
+        members,
+        with_ground_truth=with_truth,
+        extra_series=marker_views(
+            [p.variant.name for p in pipelines if p.stack.scoring.warning is not None],
+            [p.variant.name for p in pipelines if p.stack.scoring.detections is not None and with_truth],
+        ),
+        summary=SUMMARY_ENTITY,
     )
     rec, url = _open_stream(recording, variants, output, live, blueprint)
+    manifest = make_manifest(
+        recording.path,
+        recording.name,
+        [(p.variant, p.stage_names) for p in pipelines],
+        start=start,
+        stop=stop,
+        has_ground_truth=with_truth,
+        command=command,
+        camera_toml=camera_toml,
+        note=note,
+        report_frames=report_frames,
+    )
+    if recording.camera is not None:
+        manifest.extra.update(width=recording.camera.width, height=recording.camera.height)
+    _log_manifest(rec, manifest)
     if with_truth:
         log_ground_truth_styles(rec)
     for pipeline in pipelines:
@@ -158,7 +192,13 @@ def run_recording(
                     break
                 set_frame_time(rec, frame)
                 log_camera(rec, frame)
+                if count == 0 and "width" not in manifest.extra:
+                    manifest.extra.update(width=frame.image.shape[1], height=frame.image.shape[0])
+                    _log_manifest(rec, manifest)
                 if frame.ground_truth is not None:
+                    if count == 0:
+                        truth = {"collision_frame": frame.ground_truth.collision_frame}
+                        rec.send_property(TRUTH_PROPERTY, rr.AnyValues(json=json.dumps(truth)))
                     truth_logger.log(rec, frame.ground_truth)
                 for pipeline in pipelines:
                     results = pipeline.process(frame)
@@ -172,8 +212,29 @@ def run_recording(
     finally:
         seconds = time.perf_counter() - began
         rec.flush()
+        score = _log_run_markers(rec, output) if count else None
         if live is not None and live.mode == "serve-web" and not interrupted:
             _serve_until_interrupted(url)
         # Writes the footer: the .rrd is complete and readable, however the loop ended.
         rec.disconnect()
-    return RunSummary(recording.name, output, count, seconds, interrupted, url)
+    return RunSummary(recording.name, output, count, seconds, interrupted, url, score)
+
+
+def _log_manifest(rec: rr.RecordingStream, manifest: RunManifest) -> None:
+    rec.send_property(PROPERTY, rr.AnyValues(manifest=manifest.to_json()))
+    rec.log(
+        INFO_ENTITY,
+        rr.TextDocument(manifest_markdown(manifest), media_type=rr.MediaType.MARKDOWN),
+        static=True,
+    )
+
+
+def _log_run_markers(rec: rr.RecordingStream, output: Path) -> RunScore:
+    """Score what has been written so far (read back from the file) and log its markers."""
+    from replay.signals import read_run
+
+    run = read_run(output)
+    score = score_run(run)
+    log_markers(rec, score, run.time_ns)
+    rec.flush()
+    return score

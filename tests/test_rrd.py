@@ -89,8 +89,10 @@ def test_same_input_same_results(drift_rrd: Path, tmp_path: Path) -> None:
         ).returncode
         == 0
     )
-    first = read_rrd(drift_rrd, "/**").drop(columns=["log_time"])
-    second = read_rrd(again, "/**").drop(columns=["log_time"])
+    # Everything but the run's manifest (/run/info, properties: the command names the output).
+    contents = "/**\n-/run/**"
+    first = read_rrd(drift_rrd, contents).drop(columns=["log_time"])
+    second = read_rrd(again, contents).drop(columns=["log_time"])
     assert first.columns.tolist() == second.columns.tolist()
     assert first.astype(str).equals(second.astype(str))
 

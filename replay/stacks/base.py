@@ -54,6 +54,19 @@ class StageDef:
 ColumnBuilder = Callable[[str, list[str], bool], "rrb.Container | rrb.View"]
 SeriesBuilder = Callable[[dict[str, list[str]], bool], list["rrb.View"]]
 StaticLogger = Callable[[rr.RecordingStream, str, list[str]], None]
+# (the run read back from its .rrd, a variant name) -> {metric name: value}; see replay.signals.
+StageMetrics = Callable[[Any, str], dict[str, float | None]]
+
+
+@dataclass(frozen=True)
+class Scoring:
+    """Where a stack's results meet the truth (entity paths relative to ``/<variant>/``)."""
+
+    warning: str | None = None  # the warning level, a scalar per frame
+    alarm_level: float = 2.0  # levels at or above this are alarms
+    true_level: str | None = None  # a per-frame true level, where the stack logs one
+    detections: str | None = None  # Boxes2D in camera pixels, scored against the true boxes
+    stage_metrics: StageMetrics | None = None  # each stage's own metric against the truth
 
 
 @dataclass(frozen=True)
@@ -66,3 +79,5 @@ class Stack:
     variant_column: ColumnBuilder  # the spatial views of one variant
     series_views: SeriesBuilder  # time series over all variants of this stack
     log_static: StaticLogger  # series names and colours, once per variant
+    scoring: Scoring = Scoring()
+    settle_s: float = 3.0  # how long its stages take to forget where a run started (bug reports)
