@@ -66,3 +66,6 @@ class Stack:
     variant_column: ColumnBuilder  # the spatial views of one variant
     series_views: SeriesBuilder  # time series over all variants of this stack
     log_static: StaticLogger  # series names and colours, once per variant
+    # How many of series_views' first views are the stack's key signals (its warning level
+    # first): the blueprint gives them room, the rest go into tabs below them.
+    key_series: int = 1

@@ -12,4 +12,5 @@ STACK = Stack(
     variant_column=layout.variant_column,
     series_views=layout.series_views,
     log_static=drawing.log_series_styles,
+    key_series=layout.KEY_SERIES,
 )

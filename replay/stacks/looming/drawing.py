@@ -34,6 +34,21 @@ REGION_COLOUR = (200, 80, 255)
 WARNING_NAMES = {0: "safe", 1: "caution", 2: "WARNING"}
 # LGMD layers are logged at most this wide: enough to see the layer, cheap in the .rrd.
 LAYER_WIDTH = 320
+# Each layer's fixed colour scale (grey levels -> the colormap's ends), the same on every frame so
+# that frames and variants compare. Chosen from the layers' values on the bundled drives (synth_*
+# and udacity_solidWhiteRight, both seed-000 variants, every 4th frame): in a typical frame the
+# non-zero P values have a median of 4, a 99th percentile of 39 and a 99.9th of 67 grey levels;
+# S is 0 or at least T_s = 30 with a median of 48. So P, E and S map 0..64: sensor noise stays
+# dark, the moving edges of a looming target are orange to yellow, and only the strongest 0.1 %
+# saturate. I = P(t-1) * w_I and w_I sums to 1.5, so I maps 0..96: a given luminance change has
+# the same colour in I as in P.
+LAYER_RANGES: dict[str, tuple[float, float]] = {
+    "photoreceptor": (0.0, 64.0),
+    "excitation": (0.0, 64.0),
+    "inhibition": (0.0, 96.0),
+    "summation": (0.0, 64.0),
+}
+LAYER_COLORMAP = rr.components.Colormap.Inferno
 
 
 def log_series_styles(rec: rr.RecordingStream, variant: str, stages: list[str]) -> None:
@@ -127,13 +142,21 @@ def _(result: Stabilized, rec: rr.RecordingStream, prefix: str) -> None:
         rec.log(f"{prefix}/events", rr.TextLog("M reached T1: offset reset", level=rr.TextLogLevel.WARN))
 
 
-def _gray_layer(layer: np.ndarray) -> bytes:
-    """A float layer in grey levels as a small JPEG (clipped to 0..255)."""
-    image = np.clip(layer, 0, 255).astype(np.uint8)
-    if image.shape[1] > LAYER_WIDTH:
-        height = max(1, round(image.shape[0] * LAYER_WIDTH / image.shape[1]))
-        image = cv2.resize(image, (LAYER_WIDTH, height), interpolation=cv2.INTER_AREA)
-    return encode_jpeg(image, quality=80)
+def _layer_png(layer: np.ndarray) -> bytes:
+    """A float layer (grey levels) as a lossless 16-bit PNG of its values rounded to the grey level.
+
+    Rounding loses only sub-grey-level fractions, which nothing reads, and keeps the PNG small
+    (about 19 kB for a noisy 320x180 layer, 1.5 ms; the fractions in 1/16 steps cost 44 kB and
+    6 ms, a float32 TIFF 230 kB). 16 bits because I can exceed 255 (w_I sums to 1.5) and because
+    the viewer (0.41) draws an 8-bit PNG depth image black.
+    """
+    if layer.shape[1] > LAYER_WIDTH:
+        height = max(1, round(layer.shape[0] * LAYER_WIDTH / layer.shape[1]))
+        layer = cv2.resize(layer, (LAYER_WIDTH, height), interpolation=cv2.INTER_AREA)
+    ok, png = cv2.imencode(".png", np.rint(np.clip(layer, 0, 65535)).astype(np.uint16))
+    if not ok:
+        raise ValueError("PNG encoding failed")
+    return png.tobytes()
 
 
 @log_result.register
@@ -197,10 +220,18 @@ def _(result: TrackingResult, rec: rr.RecordingStream, prefix: str) -> None:
 
 @log_result.register
 def _(result: LGMDResult, rec: rr.RecordingStream, prefix: str) -> None:
-    for name in ("photoreceptor", "excitation", "inhibition", "summation"):
+    for name, depth_range in LAYER_RANGES.items():
+        # A depth image: the viewer colours it with the fixed scale and shows each cell's value
+        # (in grey levels; meter = 1 so the value is not read as millimetres) under the cursor.
         rec.log(
             f"{prefix}/layers/{name}",
-            rr.EncodedImage(contents=_gray_layer(getattr(result, name)), media_type="image/jpeg"),
+            rr.EncodedDepthImage(
+                _layer_png(getattr(result, name)),
+                media_type="image/png",
+                meter=1.0,
+                colormap=LAYER_COLORMAP,
+                depth_range=depth_range,
+            ),
         )
     rec.log(f"{prefix}/membrane_potential", rr.Scalars(result.membrane_potential))
     rec.log(f"{prefix}/threshold", rr.Scalars(result.threshold))
