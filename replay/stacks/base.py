@@ -81,3 +81,6 @@ class Stack:
     log_static: StaticLogger  # series names and colours, once per variant
     scoring: Scoring = Scoring()
     settle_s: float = 3.0  # how long its stages take to forget where a run started (bug reports)
+    # How many of series_views' first views are the stack's key signals (its warning level
+    # first): the blueprint gives them room, the rest go into tabs below them.
+    key_series: int = 1

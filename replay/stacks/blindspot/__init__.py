@@ -22,4 +22,5 @@ STACK = Stack(
     # The lane Kalman filters lock within about 1 s, the range filter's v_rel (and so t_C) needs
     # about 2 s of track; 3 s covers both.
     settle_s=3.0,
+    key_series=layout.KEY_SERIES,
 )

@@ -16,4 +16,5 @@ STACK = Stack(
     # The longest memories: the stabiliser's mean over L = 15 frames, the tracks' motion curves
     # (about 1 s), N_ts spikes and T frames in a row; 2 s covers each at least twice.
     settle_s=2.0,
+    key_series=layout.KEY_SERIES,
 )
