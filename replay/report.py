@@ -69,7 +69,7 @@ def diff_runs(a: Path, b: Path) -> Difference | None:
     """The first difference between two runs (frame by frame, entities in path order, then the
     static data), ignoring the manifest; None when they hold the same data."""
     contents = ["/**"] + [f"-{p}/**" for p in IGNORED]
-    sa, sb = _load_store(a, contents), _load_store(b, contents)
+    sa, sb = _load_store(a, contents, keep_images=True), _load_store(b, contents, keep_images=True)
     static_a = sa.reader(index=None, contents=contents).to_pandas()
     static_b = sb.reader(index=None, contents=contents).to_pandas()
     # The frame reader repeats static data on every row: compare it once, after the frames.

@@ -21,9 +21,10 @@ from replay.errors import InputError
 from replay.manifest import PROPERTY, RunManifest, VariantInfo
 
 TRUTH_PROPERTY = "ground_truth"
+IMAGE_COMPONENTS = ["EncodedImage:blob", "EncodedDepthImage:blob", "Image:buffer", "DepthImage:buffer"]
 
 
-def _load_store(path: Path, contents: list[str] | None = None) -> Any:
+def _load_store(path: Path, contents: list[str] | None = None, keep_images: bool = False) -> Any:
     with warnings.catch_warnings():
         # A run still being written (the markers are computed before the footer) has no footer.
         warnings.simplefilter("ignore")
@@ -31,6 +32,10 @@ def _load_store(path: Path, contents: list[str] | None = None) -> Any:
             stream = rr.chunk.RrdReader(str(path)).stream()
             if contents is not None:
                 stream = stream.filter(content=contents)
+            if not keep_images:
+                # The images (camera, stabilised frames, layers) are most of a run and scoring
+                # never reads them: dropped as they stream by, so memory stays flat.
+                stream = stream.drop(components=IMAGE_COMPONENTS)
             return stream.collect()
         except Exception as exc:  # the reader raises plain errors for files that are not .rrd
             raise InputError(path, f"not a readable .rrd ({type(exc).__name__}: {exc})") from None
@@ -119,11 +124,7 @@ def read_run(path: str | Path, contents: list[str] | None = None) -> RunData:
     path = Path(path)
     if not path.is_file():
         raise InputError(path, "file not found")
-    if contents is None:
-        # Everything but the camera frames and image layers: they are most of the file and scoring
-        # never reads them.
-        contents = ["/**", "-/camera", "-/**/frame", "-/**/layers/**", "-/**/edges", "-/**/mask"]
-    store = _load_store(path, contents + ["/__properties/**"])
+    store = _load_store(path, None if contents is None else contents + ["/__properties/**"])
     manifest = read_manifest(path, store)
     index = store.reader(index="frame", contents=["/**"]).to_pandas()
     if index.empty:
