@@ -92,6 +92,22 @@ def _camera_regions(screenshot: np.ndarray, columns: int) -> list[np.ndarray]:
     ]
 
 
+def _reports_of_every_tab(viewer) -> dict[str, list[str]]:  # type: ignore[no-untyped-def]
+    """The reports of every view with the tabs laid out as grids and painted: a view in a tab
+    behind another is never drawn, so until then it cannot report anything. (One paint for all
+    tabs; bringing each to the front in turn costs a second per tab on lavapipe.)"""
+    blueprint = viewer.get_blueprint(of="recording").blueprint
+    for archetypes in blueprint.values():
+        container = archetypes.get("ContainerBlueprint", {})
+        if container.get("container_kind") == "Tabs":
+            container["container_kind"] = "Grid"
+    viewer.set_blueprint(blueprint, of="recording")
+    viewer.take_screenshot()  # returns once the viewer has painted it
+    state = viewer.get_state()
+    assert all(v.visible for v in state.views)
+    return {v.name: [f"{r.severity}: {r.summary}" for r in v.reports] for v in state.views if v.reports}
+
+
 @pytest.mark.parametrize(("name", "drive", "variants", "frames", "frame"), RUNS, ids=[r[0] for r in RUNS])
 def test_real_viewer_shows_every_view(
     viewer,  # type: ignore[no-untyped-def]
@@ -138,5 +154,66 @@ def test_real_viewer_shows_every_view(
     assert all(v.visible for v in state.views), [v.name for v in state.views if not v.visible]
     assert shot.shape[:2] == (1080, 1920)
     assert min(spread) > MIN_STD, f"camera views look empty (grey-level std per column {spread})"
+    tabs = _reports_of_every_tab(viewer)
+    assert not tabs, tabs
     errors = [e.message for e in viewer.get_logs(after_sequence=log_start) if e.level == "ERROR"]
     assert not errors, errors
+
+
+def _wait_for_views(viewer, names: set[str]):  # type: ignore[no-untyped-def]
+    deadline = time.monotonic() + LOAD_TIMEOUT_S
+    state = viewer.get_state()
+    while (state.loading or not names <= {v.name for v in state.views}) and time.monotonic() < deadline:
+        time.sleep(0.2)
+        state = viewer.get_state()
+    return state
+
+
+def test_markers_and_summary_tabs(viewer, tmp_path: Path) -> None:  # type: ignore[no-untyped-def]
+    """build_blueprint's hooks for run markers: the views passed as extra_series and the summary
+    document show in the real viewer, healthy, beside a stack's views."""
+    import rerun as rr
+    import rerun.blueprint as rrb
+
+    from replay.blueprint import build_blueprint
+    from replay.pipeline import Pipeline
+    from replay.variants import load_variant
+
+    pipeline = Pipeline(load_variant("improved"), None)
+    markers = [
+        rrb.TimeSeriesView(name="Disagreements", contents=["/markers/**"]),
+        rrb.TextLogView(name="Markers log", contents=["/markers/log"]),
+    ]
+    blueprint = build_blueprint(
+        {"improved": (pipeline.stack, pipeline.stage_names)},
+        with_ground_truth=False,
+        extra_series=markers,
+        summary="/markers/summary",
+    )
+    rrd = tmp_path / "markers.rrd"
+    rec = rr.RecordingStream("adas_replay_markers_test", recording_id="markers")
+    rec.save(str(rrd), default_blueprint=blueprint)
+    rec.log(
+        "/markers/summary",
+        rr.TextDocument(
+            "| variant | false alarms |\n|---|---|\n| improved | 0 |", media_type=rr.MediaType.MARKDOWN
+        ),
+        static=True,
+    )
+    for i in range(10):
+        rec.set_time("frame", sequence=i)
+        rec.log("/markers/disagree", rr.Scalars(float(i % 3 == 0)))
+        if i % 3 == 0:
+            rec.log("/markers/log", rr.TextLog(f"variants disagree at frame {i}"))
+    rec.disconnect()
+
+    viewer.open(str(rrd.resolve()))
+    state = _wait_for_views(viewer, {"Disagreements", "Markers log", "Summary"})
+    viewer.set_time("frame", sequence=6, play_state="paused")
+    viewer.take_screenshot()  # one painted frame, so that every view has been shown once
+    state = viewer.get_state()
+    names = {v.name for v in state.views}
+    assert {"Disagreements", "Markers log", "Summary", "Events"} <= names
+    assert all(v.visible for v in state.views)
+    problems = _reports_of_every_tab(viewer)
+    assert not problems, problems
