@@ -6,7 +6,8 @@ Per stack, its bundled A/B run on a drive with ground truth, shot on a frame cho
 truth: seed 000 (original vs improved) 5 and 30 frames before the collision of synth_approach;
 seed 001 (bsd_baseline vs bsd_proposed) when a car overtaking on synth_bsd_highway is first
 under the warning's t_C threshold. Each run replays only up to its frame. Prints every view with
-what it failed to show (its reports); exits 1 if any view reports something or is hidden.
+what it failed to show (its reports, the views in background tabs included); exits 1 if any view
+reports something or is hidden.
 Needs Vulkan (Debian: mesa-vulkan-drivers).
 """
 
@@ -133,13 +134,22 @@ def shoot(shot: Shot, output: Path, workdir: Path, settle: float) -> bool:
             time.sleep(0.25)
         viewer.set_time("frame", sequence=frame, play_state="paused")
         time.sleep(settle)  # the images decode and the views fill in over a few painted frames
+        path = save_small(viewer.take_screenshot(), output / shot.name)
+        # A view in a tab behind another is never drawn and cannot report: lay the tabs out as
+        # grids, paint once, then read every view's reports.
+        blueprint = viewer.get_blueprint(of="recording").blueprint
+        for archetypes in blueprint.values():
+            container = archetypes.get("ContainerBlueprint", {})
+            if container.get("container_kind") == "Tabs":
+                container["container_kind"] = "Grid"
+        viewer.set_blueprint(blueprint, of="recording")
+        viewer.take_screenshot()
         healthy = True
         for view in sorted(viewer.get_state().views, key=lambda v: v.name):
             print(
                 f"{shot.name} frame {frame}: {view.name!r:58} visible={view.visible} reports={view.reports}"
             )
             healthy &= view.visible and not view.reports
-        path = save_small(viewer.take_screenshot(), output / shot.name)
         shown = path.relative_to(ROOT) if path.is_relative_to(ROOT) else path
         print(f"wrote {shown} ({path.stat().st_size // 1024} kB)")
         return healthy
