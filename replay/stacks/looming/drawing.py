@@ -220,13 +220,17 @@ def _(result: TrackingResult, rec: rr.RecordingStream, prefix: str) -> None:
 
 @log_result.register
 def _(result: LGMDResult, rec: rr.RecordingStream, prefix: str) -> None:
+    encoded: dict[int, bytes] = {}  # E is P (the same array): encoded once
     for name, depth_range in LAYER_RANGES.items():
+        layer = getattr(result, name)
+        if id(layer) not in encoded:
+            encoded[id(layer)] = _layer_png(layer)
         # A depth image: the viewer colours it with the fixed scale and shows each cell's value
         # (in grey levels; meter = 1 so the value is not read as millimetres) under the cursor.
         rec.log(
             f"{prefix}/layers/{name}",
             rr.EncodedDepthImage(
-                _layer_png(getattr(result, name)),
+                encoded[id(layer)],
                 media_type="image/png",
                 meter=1.0,
                 colormap=LAYER_COLORMAP,
