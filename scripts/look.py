@@ -2,13 +2,15 @@
 
     python scripts/look.py RUN.rrd --frame 120 [--frame 200 ...] [-o DIR]
 
-Prints every view of the blueprint with its visibility and what it failed to show (its reports),
-then writes DIR/<stem>_<frame>.png. Needs Vulkan (Debian: mesa-vulkan-drivers).
+Prints every view of the blueprint (those in background tabs too) with its visibility and what it
+failed to show (its reports), then writes DIR/<stem>_<frame>.png. Needs Vulkan (Debian:
+mesa-vulkan-drivers).
 """
 
 from __future__ import annotations
 
 import argparse
+import copy
 import os
 import sys
 import time
@@ -39,13 +41,24 @@ def main() -> int:
             time.sleep(0.25)
         time.sleep(args.settle)  # the views fill in a moment after loading reports done
         args.output.mkdir(parents=True, exist_ok=True)
+        layout = viewer.get_blueprint(of="recording").blueprint
+        # A view in a tab behind another is never drawn and cannot report: the same layout with
+        # its tabs as grids shows every view at once.
+        grids = copy.deepcopy(layout)
+        for archetypes in grids.values():
+            container = archetypes.get("ContainerBlueprint", {})
+            if container.get("container_kind") == "Tabs":
+                container["container_kind"] = "Grid"
         for frame in args.frame or [0]:
             viewer.set_time("frame", sequence=frame, play_state="paused")
             time.sleep(1.0)
-            for view in viewer.get_state().views:
-                print(f"{frame:5d} {view.name!r:60} visible={view.visible} reports={view.reports}")
             path = (args.output / f"{args.rrd.stem}_{frame}.png").resolve()
             viewer.save_screenshot(str(path))
+            viewer.set_blueprint(grids, of="recording")
+            viewer.take_screenshot()
+            for view in viewer.get_state().views:
+                print(f"{frame:5d} {view.name!r:60} visible={view.visible} reports={view.reports}")
+            viewer.set_blueprint(layout, of="recording")
             print(f"wrote {path}")
     finally:
         viewer.quit()

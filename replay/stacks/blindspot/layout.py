@@ -57,6 +57,9 @@ def variant_column(variant: str, stages: list[str], with_ground_truth: bool) -> 
     if truth:
         # The judged tracks carry the labels a user reads; the true boxes' would cover them.
         target_overrides["/ground_truth/boxes"] = rr.Boxes2D.from_fields(show_labels=False)
+    if "detector" in stages:
+        # The ROI's label sits at its centre, on the far cars' labels; the magenta box needs none.
+        target_overrides[f"/{variant}/detector/roi"] = rr.Boxes2D.from_fields(show_labels=False)
     views.append(
         rrb.Spatial2DView(
             name=f"{variant}: detections, tracks, warning",
