@@ -33,6 +33,10 @@ from replay.variants import Variant
 
 APPLICATION_ID = "adas_replay"
 SUMMARY_ENTITY = "/markers/summary"
+# Fewer, larger chunks: every chunk costs the .rrd writer a footer entry kept in memory until the
+# end, and the default 200 ms tick cut a 2000-frame run of two variants into enough of them to
+# grow RSS by ~600 MB (2 s: +80 MB). A kill -9 loses up to the last 2 s (Ctrl-C, SIGTERM: nothing).
+BATCHER = rr.ChunkBatcherConfig(flush_tick=2.0, flush_num_bytes=8 * 2**20)
 LiveMode = Literal["spawn", "serve-web", "connect"]
 
 
@@ -98,7 +102,11 @@ def recording_id(recording: Recording, variants: list[Variant]) -> str:
 def _open_stream(
     recording: Recording, variants: list[Variant], output: Path, live: LiveSink | None, blueprint: object
 ) -> tuple[rr.RecordingStream, str | None]:
-    rec = rr.RecordingStream(APPLICATION_ID, recording_id=recording_id(recording, variants))
+    rec = rr.RecordingStream(
+        APPLICATION_ID,
+        recording_id=recording_id(recording, variants),
+        batcher_config=BATCHER if live is None else None,  # a live viewer wants the 200 ms default
+    )
     output.parent.mkdir(parents=True, exist_ok=True)
     sinks: list[object] = [rr.FileSink(str(output))]
     url = None

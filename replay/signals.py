@@ -126,7 +126,11 @@ def read_run(path: str | Path, contents: list[str] | None = None) -> RunData:
         raise InputError(path, "file not found")
     store = _load_store(path, None if contents is None else contents + ["/__properties/**"])
     manifest = read_manifest(path, store)
-    index = store.reader(index="frame", contents=["/**"]).to_pandas()
+    # The frames and their times from the camera (logged on every frame); a wide read of every
+    # entity would cost memory in proportion to the whole run.
+    index = store.reader(index="frame", contents=["/camera"]).to_pandas()
+    if index.empty:
+        index = store.reader(index="frame", contents=["/**"]).to_pandas()
     if index.empty:
         frames = np.zeros(0, np.int64)
         times, ns = np.zeros(0), np.zeros(0, np.int64)
