@@ -279,3 +279,38 @@ def test_eval_on_real_clips_prints_the_per_clip_table(tmp_path: Path) -> None:
     safe = {r["variant"]: r for r in rows if r["recording"] == "nc07"}
     assert all(r["collision_frame"] == 95 for r in crash.values())
     assert all("false_alarms" in r for r in safe.values())
+
+
+def test_seed001_run_marks_false_and_missed_detections(tmp_path: Path) -> None:
+    """Where boxes have truth: the per-frame false and missed detection counts logged as markers
+    equal those computed here from the run's own detections and true boxes (IoU >= 0.5, one to
+    one; true boxes under 20 px tall are not counted as missed)."""
+    from scipy.optimize import linear_sum_assignment
+
+    rrd = tmp_path / "bsd.rrd"
+    drive = RECORDINGS / "synth_bsd_highway.mcap"
+    result = run_cli("run", str(drive), "--variant", "bsd_baseline", "--frames", "60:90", "-o", str(rrd))
+    assert result.returncode == 0, result.stderr
+    run = read_run(rrd)
+    found = run.boxes("/bsd_baseline/detector/boxes")
+    truth = run.truth_boxes or {}
+    false_counts, missed_counts = [], []
+    for frame in run.frames.tolist():
+        d = found.get(frame, np.zeros((0, 4)))
+        t = truth.get(frame, np.zeros((0, 4)))
+        matched: set[int] = set()
+        if len(d) and len(t):
+            iou = np.zeros((len(d), len(t)))
+            for i, a in enumerate(d):
+                for j, b in enumerate(t):
+                    w = max(0.0, min(a[2], b[2]) - max(a[0], b[0]))
+                    h = max(0.0, min(a[3], b[3]) - max(a[1], b[1]))
+                    union = (a[2] - a[0]) * (a[3] - a[1]) + (b[2] - b[0]) * (b[3] - b[1]) - w * h
+                    iou[i, j] = w * h / union if union > 0 else 0.0
+            rows, cols = linear_sum_assignment(-iou)
+            matched = {int(c) for r, c in zip(rows, cols, strict=True) if iou[r, c] >= 0.5}
+        false_counts.append(len(d) - len(matched))
+        missed_counts.append(sum(1 for j in range(len(t)) if t[j, 3] - t[j, 1] >= 20 and j not in matched))
+    assert run.scalars("/markers/bsd_baseline/false_detections").tolist() == false_counts
+    assert run.scalars("/markers/bsd_baseline/missed_detections").tolist() == missed_counts
+    assert sum(missed_counts) + sum(false_counts) > 0  # the drive exercises both
