@@ -1,0 +1,279 @@
+"""Training a Haar cascade: Gentle AdaBoost with decision stumps, stage by stage, negatives bootstrapped.
+
+Narayanan 2013, section 3.2 and Table 3-1 (after Viola & Jones 2001 and OpenCV's traincascade, which
+the thesis ran with a minimum hit rate of 0.92, a maximum false-alarm rate of 5e-4, 23 stages, 6417
+positives and 4660 negatives). Here:
+
+- ``min_hit_rate`` (H) and ``max_false_alarm`` (F) are the targets of the whole cascade; with K
+  stages each stage must keep ``d = H ** (1/K)`` of its positives and pass at most ``f = F ** (1/K)``
+  of its negatives (the per-stage hit rate OpenCV's ``-minHitRate`` sets and the per-stage false
+  alarm ``-maxFalseAlarmRate``, whose product over the stages is the cascade's false alarm).
+  Training stops early when the cascade already passes fewer than F of the background windows it is
+  shown (OpenCV: "required leaf false alarm rate achieved").
+- Boosting is Gentle AdaBoost (OpenCV's default, GAB): each round fits the regression stump that
+  minimises the weighted squared error, leaf values the weighted mean label of each side, and
+  reweights ``w *= exp(-y h(x))``. Stumps are searched over all features of a seeded random pool
+  (the full Viola-Jones set is ~10^5 features; two cores cannot search it every round).
+- After every round the stage threshold is set so that a fraction d of the stage's positives pass;
+  the stage is complete when at most f of its negatives pass (or at ``max_weak`` stumps).
+- Negatives are bootstrapped stage by stage: the windows of the background images (at every scale
+  of a 1.25 pyramid) that the cascade so far still accepts; windows overlapping a vehicle box given
+  with a background image are never taken. Positives the cascade so far rejects are dropped.
+- Query by misclassification (section 3.3.2): ``train_cascade`` takes extra positives (missed
+  vehicles) and extra negatives (false positives mined by ``replay mine``); the extra negatives are
+  always in every stage's negative set while the cascade still accepts them.
+
+Deterministic: every random choice draws from ``numpy.random.default_rng(seed)``.
+"""
+
+from __future__ import annotations
+
+import time
+from collections.abc import Callable, Sequence
+from dataclasses import dataclass, field
+
+import cv2
+import numpy as np
+
+from stages.cascade.haar import Cascade, HaarFeatures, IntegralWindows, Stage, enumerate_features
+
+
+@dataclass(frozen=True)
+class TrainParams:
+    """Cascade training parameters (names as OpenCV's traincascade, the thesis' tool)."""
+
+    window: tuple[int, int] = (20, 20)  # (width, height), the thesis: 20x20
+    numStages: int = 12
+    minHitRate: float = 0.92  # of the whole cascade (thesis Table 3-1)
+    maxFalseAlarmRate: float = 5e-4  # of the whole cascade (thesis Table 3-1)
+    numPos: int = 2000  # positives per stage (at most)
+    numNeg: int = 2000  # negatives per stage (at most)
+    maxWeakCount: int = 60
+    n_features: int = 4000  # size of the seeded random feature pool
+    feature_step: int = 1  # position / size stride of the enumerated features
+    pyramid_scale: float = 1.25  # background pyramid for negative bootstrapping
+    scan_step: int = 2  # window step on each pyramid level, px (cv2's step below scale 2)
+    max_windows_per_stage: int = 3_000_000  # background windows looked at per stage, at most
+    max_neg_per_image: int = 40  # at most this many negatives from one pyramid level of one image
+    seed: int = 0
+
+    @property
+    def stage_hit_rate(self) -> float:
+        return self.minHitRate ** (1.0 / self.numStages)
+
+    @property
+    def stage_false_alarm(self) -> float:
+        return self.maxFalseAlarmRate ** (1.0 / self.numStages)
+
+
+@dataclass
+class StageReport:
+    """What training one stage measured."""
+
+    index: int
+    n_weak: int
+    n_pos: int
+    n_neg: int
+    hit_rate: float  # on this stage's positives
+    false_alarm: float  # on this stage's negatives
+    background_acceptance: float  # the cascade before this stage, on the background windows scanned
+    seconds: float
+
+
+@dataclass
+class Background:
+    """A background image for negative bootstrapping; windows overlapping ``avoid`` boxes are skipped."""
+
+    gray: np.ndarray
+    avoid: list[tuple[float, float, float, float]] = field(default_factory=list)  # xyxy
+
+
+@dataclass
+class TrainResult:
+    cascade: Cascade
+    stages: list[StageReport]
+    stop_reason: str
+    seconds: float
+
+
+def to_window(gray: np.ndarray, window: tuple[int, int]) -> np.ndarray:
+    """A grey crop resized to the training window (area interpolation)."""
+    return cv2.resize(gray, window, interpolation=cv2.INTER_AREA)
+
+
+def fit_stumps(
+    X: np.ndarray, y: np.ndarray, target_hit: float, target_fa: float, max_weak: int
+) -> tuple[list[tuple[int, float, float, float]], float, float, float]:
+    """Gentle AdaBoost stumps until the stage meets its targets.
+
+    ``X`` (N, F) feature values, ``y`` in {+1, -1}. Returns the stumps (feature, threshold, left,
+    right), the stage threshold, the hit rate and the false alarm rate it reaches.
+    """
+    n, nf = X.shape
+    pos = y > 0
+    order = np.argsort(X, axis=0, kind="stable").astype(np.int32)
+    Xs = np.take_along_axis(X, order, axis=0)
+    valid = Xs[1:] > Xs[:-1]  # a split between two equal values is not a split
+    w = np.where(pos, 0.5 / pos.sum(), 0.5 / (~pos).sum()).astype(np.float64)
+    F = np.zeros(n, np.float64)
+    stumps: list[tuple[int, float, float, float]] = []
+    thr_s, hit, fa = 0.0, 1.0, 1.0
+    yf = y.astype(np.float64)
+    for _ in range(max_weak):
+        ws = w.astype(np.float32)[order]
+        wys = (w * yf).astype(np.float32)[order]
+        SL = np.cumsum(ws, axis=0, dtype=np.float32)[:-1]
+        SYL = np.cumsum(wys, axis=0, dtype=np.float32)[:-1]
+        Sw, Swy = np.float32(w.sum()), np.float32((w * yf).sum())
+        SR = Sw - SL
+        SYR = Swy - SYL
+        with np.errstate(divide="ignore", invalid="ignore"):
+            score = SYL * SYL / SL + SYR * SYR / SR
+        score[~valid | ~np.isfinite(score)] = -np.inf
+        i, f = np.unravel_index(int(np.argmax(score)), score.shape)
+        left = float(SYL[i, f] / SL[i, f])
+        right = float(SYR[i, f] / SR[i, f])
+        a, b = Xs[i, f], Xs[i + 1, f]
+        thr = np.float32((np.float64(a) + np.float64(b)) / 2)
+        if not (a < thr <= b):
+            thr = b
+        left32, right32 = np.float32(left), np.float32(right)
+        h = np.where(X[:, f] < thr, left32, right32).astype(np.float64)
+        F += h
+        w *= np.exp(-yf * h)
+        w /= w.sum()
+        stumps.append((int(f), float(thr), float(left32), float(right32)))
+        ps = np.sort(F[pos])
+        k = int(np.floor((1.0 - target_hit) * len(ps)))
+        thr_s = float(np.float32(ps[min(k, len(ps) - 1)]))
+        thr_eff = float(np.float32(float(np.float32(thr_s)) - 1e-5))
+        hit = float(np.mean(F[pos] >= thr_eff))
+        fa = float(np.mean(F[~pos] >= thr_eff))
+        if fa <= target_fa:
+            break
+    return stumps, thr_s, hit, fa
+
+
+class _Bootstrapper:
+    """Scans pyramid levels of the background images for windows the cascade still accepts."""
+
+    def __init__(self, backgrounds: Sequence[Background], params: TrainParams, rng: np.random.Generator):
+        self.params = params
+        self.rng = rng
+        self.levels: list[tuple[int, float]] = []
+        self.backgrounds = backgrounds
+        W, H = params.window
+        for bi, bg in enumerate(backgrounds):
+            h, w = bg.gray.shape
+            s = 1.0
+            while w / s >= W and h / s >= H:
+                self.levels.append((bi, s))
+                s *= params.pyramid_scale
+
+    def collect(self, cascade: Cascade, n_wanted: int) -> tuple[np.ndarray, float]:
+        """Up to ``n_wanted`` accepted windows (N, H, W) and the acceptance rate over the windows seen."""
+        p = self.params
+        W, H = p.window
+        found: list[np.ndarray] = []
+        n_found, n_seen = 0, 0
+        for li in self.rng.permutation(len(self.levels)):
+            bi, s = self.levels[li]
+            bg = self.backgrounds[bi]
+            h, w = bg.gray.shape
+            size = (max(W, int(round(w / s))), max(H, int(round(h / s))))
+            img = bg.gray if s == 1.0 else cv2.resize(bg.gray, size, interpolation=cv2.INTER_LINEAR)
+            wins = IntegralWindows.from_image(img, p.window, p.scan_step)
+            xs = (wins.base % wins.stride).astype(np.float64)
+            ys = (wins.base // wins.stride).astype(np.float64)
+            keep = np.ones(len(xs), bool)
+            for x0, y0, x1, y1 in bg.avoid:
+                bx0, by0, bx1, by1 = x0 / s, y0 / s, x1 / s, y1 / s
+                ix = np.clip(np.minimum(xs + W, bx1) - np.maximum(xs, bx0), 0, None)
+                iy = np.clip(np.minimum(ys + H, by1) - np.maximum(ys, by0), 0, None)
+                inter = ix * iy
+                union = W * H + (bx1 - bx0) * (by1 - by0) - inter
+                keep &= inter / union < 0.2
+            wins = wins.subset(keep)
+            if len(wins.base) == 0:
+                continue
+            n_seen += len(wins.base)
+            acc = np.flatnonzero(cascade.accept(wins))
+            if len(acc):
+                take = self.rng.permutation(acc)[: p.max_neg_per_image]
+                for j in take:
+                    b = int(wins.base[j])
+                    y, x = divmod(b, wins.stride)
+                    found.append(img[y : y + H, x : x + W].copy())
+                n_found += len(acc)
+            if len(found) >= n_wanted or n_seen >= p.max_windows_per_stage:
+                break
+        rate = n_found / max(n_seen, 1)
+        if not found:
+            return np.zeros((0, H, W), np.uint8), rate
+        arr = np.stack(found)
+        return arr[self.rng.permutation(len(arr))[:n_wanted]], rate
+
+
+def train_cascade(
+    positives: np.ndarray,
+    backgrounds: Sequence[Background],
+    params: TrainParams,
+    extra_negatives: np.ndarray | None = None,
+    log: Callable[[str], None] | None = None,
+) -> TrainResult:
+    """Train a cascade on positive windows (N, H, W) uint8 and background images.
+
+    ``extra_negatives`` (M, H, W) are mined false positives (thesis 3.3.2): while the cascade so far
+    accepts them they are in every stage's negatives, the rest filled from the backgrounds.
+    """
+    t_start = time.perf_counter()
+    rng = np.random.default_rng(params.seed)
+    W, H = params.window
+    if positives.shape[1:] != (H, W):
+        raise ValueError(f"positives are {positives.shape[1:]}, the window is {(H, W)}")
+    pool = enumerate_features(params.window, step=params.feature_step)
+    idx = np.sort(rng.choice(len(pool), size=min(params.n_features, len(pool)), replace=False))
+    feats: HaarFeatures = pool.subset(idx)
+    cascade = Cascade(params.window, feats, [], params.stage_hit_rate, params.stage_false_alarm)
+    boot = _Bootstrapper(backgrounds, params, rng)
+    reports: list[StageReport] = []
+    stop = f"{params.numStages} stages trained"
+    extra = extra_negatives if extra_negatives is not None else np.zeros((0, H, W), np.uint8)
+    for k in range(params.numStages):
+        t0 = time.perf_counter()
+        pw = IntegralWindows.from_crops(positives)
+        pos = positives[cascade.accept(pw)]
+        if len(pos) > params.numPos:
+            pos = pos[np.sort(rng.choice(len(pos), params.numPos, replace=False))]
+        ex = extra[cascade.accept(IntegralWindows.from_crops(extra))] if len(extra) else extra
+        ex = ex[: params.numNeg // 2]
+        bg_neg, rate = boot.collect(cascade, params.numNeg - len(ex))
+        neg = np.concatenate([ex, bg_neg]) if len(ex) else bg_neg
+        if k > 0 and rate <= params.maxFalseAlarmRate and len(ex) == 0:
+            stop = f"background acceptance {rate:.2e} <= maxFalseAlarmRate after {k} stages"
+            break
+        if len(neg) < 10 or len(pos) < 10:
+            stop = f"ran out of samples after {k} stages ({len(pos)} positives, {len(neg)} negatives)"
+            break
+        samples = np.concatenate([pos, neg])
+        y = np.concatenate([np.ones(len(pos)), -np.ones(len(neg))])
+        X = IntegralWindows.from_crops(samples).feature_values(feats)
+        stumps, thr_s, hit, fa = fit_stumps(
+            X, y, params.stage_hit_rate, params.stage_false_alarm, params.maxWeakCount
+        )
+        st = Stage(
+            np.asarray([s[0] for s in stumps], np.int64),
+            np.asarray([s[1] for s in stumps], np.float32),
+            np.asarray([s[2] for s in stumps], np.float32),
+            np.asarray([s[3] for s in stumps], np.float32),
+            thr_s,
+        )
+        cascade.stages.append(st)
+        rep = StageReport(k, len(stumps), len(pos), len(neg), hit, fa, rate, time.perf_counter() - t0)
+        reports.append(rep)
+        if log:
+            log(
+                f"stage {k}: {rep.n_weak} stumps, {rep.n_pos} pos / {rep.n_neg} neg, hit {hit:.4f}, "
+                f"false alarm {fa:.4f}, background acceptance before {rate:.2e}, {rep.seconds:.1f} s"
+            )
+    return TrainResult(cascade, reports, stop, time.perf_counter() - t_start)
