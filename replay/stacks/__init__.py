@@ -14,6 +14,7 @@ from replay.stacks.base import Stack
 KNOWN_STACKS: dict[str, str] = {
     "looming": "seed 000: improved Drosophila visual neural network (LGMD) collision warning",
     "blindspot": "seed 001: rear-view blind-spot detection and lane-change assist (Lee & Park 2025)",
+    "cascade": "seed 002: Viola-Jones vehicle detection by active learning, LK tracking (Narayanan 2013)",
 }
 DEFAULT_STACK = "looming"
 

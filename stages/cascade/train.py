@@ -54,7 +54,7 @@ class TrainParams:
     pyramid_scale: float = 1.25  # background pyramid for negative bootstrapping
     scan_step: int = 2  # window step on each pyramid level, px (cv2's step below scale 2)
     max_windows_per_stage: int = 3_000_000  # background windows looked at per stage, at most
-    max_neg_per_image: int = 40  # at most this many negatives from one pyramid level of one image
+    max_neg_per_image: int = 5  # at most this many negatives from one pyramid level of one image
     seed: int = 0
 
     @property
@@ -239,6 +239,7 @@ def train_cascade(
     reports: list[StageReport] = []
     stop = f"{params.numStages} stages trained"
     extra = extra_negatives if extra_negatives is not None else np.zeros((0, H, W), np.uint8)
+    extra = extra[rng.permutation(len(extra))]
     for k in range(params.numStages):
         t0 = time.perf_counter()
         pw = IntegralWindows.from_crops(positives)

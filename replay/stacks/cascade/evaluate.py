@@ -1,0 +1,83 @@
+"""Held-out evaluation of a cascade on real crops: TDR, FPR, AFF (Narayanan 2013, formulas 5-1 to 5-5).
+
+Each held-out image is one frame. A vehicle crop is padded by a quarter of its size on every side
+(border replicated, so the padding adds no texture), the cascade runs over the whole padded image
+(detectMultiScale, the variant's scale factor and min-neighbours, the cascade's window as minimum
+size) and its detections are matched to the vehicle's box at IoU >= 0.5; every unmatched detection is
+false. A background crop has no vehicle: every detection there is false.
+"""
+
+from __future__ import annotations
+
+from collections.abc import Iterable
+
+import cv2
+import numpy as np
+
+from replay.stacks.cascade.data import CropSet
+from stages.cascade.detect import detect_one
+from stages.cascade.metrics import DetectionMetrics, FrameCounts, match_frame, summarise
+
+PAD = 0.25
+
+
+def padded(image: np.ndarray, box: tuple[float, float, float, float] | None) -> tuple[np.ndarray, list]:
+    """The image padded by PAD of its size per side, border replicated, and its truth boxes moved."""
+    h, w = image.shape[:2]
+    px, py = int(round(PAD * w)), int(round(PAD * h))
+    out = cv2.copyMakeBorder(image, py, py, px, px, cv2.BORDER_REPLICATE)
+    if box is None:
+        return out, []
+    x0, y0, x1, y1 = box
+    return out, [(x0 + px, y0 + py, x1 + px, y1 + py)]
+
+
+def frame_counts(
+    classifier: cv2.CascadeClassifier,
+    window: tuple[int, int],
+    crops: Iterable[CropSet],
+    scaleFactor: float = 1.1,
+    minNeighbors: int = 3,
+) -> list[FrameCounts]:
+    """Per-image counts of the cascade over every image of the crop sets."""
+    out = []
+    for cs in crops:
+        for im, box in zip(cs.images, cs.boxes, strict=True):
+            img, truth = padded(im, box)
+            boxes, _ = detect_one(classifier, img, window, scaleFactor, minNeighbors)
+            out.append(match_frame([tuple(b) for b in boxes], truth))
+    return out
+
+
+def evaluate(
+    classifier: cv2.CascadeClassifier,
+    window: tuple[int, int],
+    crops: Iterable[CropSet],
+    scaleFactor: float = 1.1,
+    minNeighbors: int = 3,
+) -> DetectionMetrics:
+    """Formulas 5-1 to 5-5 of the cascade over the crop sets."""
+    return summarise(frame_counts(classifier, window, crops, scaleFactor, minNeighbors))
+
+
+def roc(
+    classifier: cv2.CascadeClassifier,
+    window: tuple[int, int],
+    crops: list[CropSet],
+    min_neighbours: Iterable[int],
+    scaleFactor: float = 1.1,
+) -> list[dict[str, float]]:
+    """TDR and FPR over a sweep of min-neighbours (the ROC of section 5)."""
+    rows = []
+    for n in min_neighbours:
+        m = evaluate(classifier, window, crops, scaleFactor, n)
+        rows.append({"minNeighbors": n, **m.as_dict()})
+    return rows
+
+
+def as_gray(image: np.ndarray) -> np.ndarray:
+    return image if image.ndim == 2 else cv2.cvtColor(image, cv2.COLOR_BGR2GRAY)
+
+
+def mean_or_nan(values: list[float]) -> float:
+    return float(np.mean(values)) if values else float("nan")

@@ -1,0 +1,187 @@
+"""Tracking through missed detections with pyramidal Lucas-Kanade (Narayanan 2013, section 4.1, Fig. 4-2).
+
+Each vehicle track keeps its last box. Every frame, good features inside that box (Shi-Tomasi,
+``cv2.goodFeaturesToTrack``) are followed into the new frame with pyramidal LK
+(``cv2.calcOpticalFlowPyrLK``) and back again; points whose forward-backward error exceeds
+``fb_max_px`` are dropped (Kalal et al. 2010's check). The box moves by the median flow of the points
+kept and scales by the median ratio of their pairwise distances (median flow). The moved boxes are
+then matched to the frame's detections by IoU: a matched track takes the detection's box and is
+``detected``; an unmatched one keeps the LK box and is ``tracked``; a track ends after ``N_tracked``
+tracked frames without a detection, or when fewer than ``min_points`` points survive. Unmatched
+detections start new tracks (ids owned by the tracker instance).
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass, field
+
+import cv2
+import numpy as np
+
+from stages.cascade.metrics import iou_matrix
+
+
+@dataclass(frozen=True)
+class LKParams:
+    """LK tracking parameters."""
+
+    N_tracked: int = 10  # frames a track lives on LK alone
+    iou_match: float = 0.3  # a detection continues a track at this IoU with its moved box
+    max_corners: int = 50
+    quality_level: float = 0.01
+    min_distance: int = 3
+    win_size: int = 15  # LK window, px
+    max_level: int = 3  # pyramid levels above the base
+    fb_max_px: float = 1.0  # forward-backward error limit
+    min_points: int = 4
+
+
+@dataclass(frozen=True)
+class TrackedVehicle:
+    """One track in one frame."""
+
+    track_id: int
+    box: tuple[float, float, float, float]  # xyxy
+    state: str  # "detected" or "tracked"
+    n_tracked: int  # consecutive frames without a detection
+    label: str = "rear"  # the cascade that found it
+    flow_from: np.ndarray = field(default_factory=lambda: np.zeros((0, 2), np.float32))
+    flow_to: np.ndarray = field(default_factory=lambda: np.zeros((0, 2), np.float32))
+
+
+@dataclass(frozen=True)
+class TrackingResult:
+    """All live tracks of one frame."""
+
+    tracks: list[TrackedVehicle]
+
+    @property
+    def n_detected(self) -> int:
+        return sum(t.state == "detected" for t in self.tracks)
+
+    @property
+    def n_tracked(self) -> int:
+        return sum(t.state == "tracked" for t in self.tracks)
+
+
+def good_features(gray: np.ndarray, box: tuple[float, float, float, float], p: LKParams) -> np.ndarray:
+    """Shi-Tomasi corners inside the box (N, 2) float32, found on the box's crop only."""
+    h, w = gray.shape
+    x0, y0, x1, y1 = (int(round(v)) for v in box)
+    x0, y0, x1, y1 = max(0, x0), max(0, y0), min(w, x1), min(h, y1)
+    if x1 - x0 < 4 or y1 - y0 < 4:
+        return np.zeros((0, 2), np.float32)
+    pts = cv2.goodFeaturesToTrack(gray[y0:y1, x0:x1], p.max_corners, p.quality_level, p.min_distance)
+    if pts is None:
+        return np.zeros((0, 2), np.float32)
+    return (pts.reshape(-1, 2) + np.float32([x0, y0])).astype(np.float32)
+
+
+def flow_points(
+    prev: np.ndarray, cur: np.ndarray, pts: np.ndarray, p: LKParams
+) -> tuple[np.ndarray, np.ndarray]:
+    """Forward LK positions of ``pts`` and whether each passed the forward-backward check."""
+    if len(pts) == 0:
+        return pts, np.zeros(0, bool)
+    lk = {
+        "winSize": (p.win_size, p.win_size),
+        "maxLevel": p.max_level,
+        "criteria": (cv2.TERM_CRITERIA_EPS | cv2.TERM_CRITERIA_COUNT, 30, 0.01),
+    }
+    p0 = pts.reshape(-1, 1, 2)
+    fwd, st1, _ = cv2.calcOpticalFlowPyrLK(prev, cur, p0, None, **lk)
+    back, st2, _ = cv2.calcOpticalFlowPyrLK(cur, prev, fwd, None, **lk)
+    fb = np.linalg.norm((p0 - back).reshape(-1, 2), axis=1)
+    good = (st1.ravel() == 1) & (st2.ravel() == 1) & (fb <= p.fb_max_px)
+    return fwd.reshape(-1, 2), good
+
+
+def move_box(
+    box: tuple[float, float, float, float], a: np.ndarray, b: np.ndarray
+) -> tuple[float, float, float, float]:
+    """The box moved by the median flow a -> b and scaled by the median pairwise-distance ratio."""
+    dx, dy = np.median(b - a, axis=0)
+    i, j = np.triu_indices(len(a), 1)
+    da = np.linalg.norm(a[i] - a[j], axis=1)
+    db = np.linalg.norm(b[i] - b[j], axis=1)
+    ok = da > 1e-3
+    scale = float(np.median(db[ok] / da[ok])) if ok.any() else 1.0
+    cx, cy = (box[0] + box[2]) / 2 + dx, (box[1] + box[3]) / 2 + dy
+    hw, hh = (box[2] - box[0]) / 2 * scale, (box[3] - box[1]) / 2 * scale
+    return (float(cx - hw), float(cy - hh), float(cx + hw), float(cy + hh))
+
+
+def median_flow_all(
+    prev: np.ndarray, cur: np.ndarray, boxes: list[tuple[float, float, float, float]], p: LKParams
+) -> list[tuple[tuple[float, float, float, float] | None, np.ndarray, np.ndarray]]:
+    """Every box moved by the median flow of its good features (one LK call for all boxes)."""
+    feats = [good_features(prev, b, p) for b in boxes]
+    counts = [len(f) for f in feats]
+    allp = np.concatenate(feats) if feats else np.zeros((0, 2), np.float32)
+    fwd, good = flow_points(prev, cur, allp, p)
+    out = []
+    k = 0
+    for box, n in zip(boxes, counts, strict=True):
+        a, b, g = allp[k : k + n], fwd[k : k + n], good[k : k + n]
+        k += n
+        a, b = a[g], b[g]
+        out.append((move_box(box, a, b) if len(a) >= p.min_points else None, a, b))
+    return out
+
+
+class LKTracker:
+    """Detected / tracked vehicle boxes over a drive (thesis Fig. 4-2)."""
+
+    def __init__(self, params: LKParams) -> None:
+        self.params = params
+        self._prev: np.ndarray | None = None
+        self._tracks: list[TrackedVehicle] = []
+        self._next_id = 1
+
+    def update(
+        self, gray: np.ndarray, boxes: np.ndarray, labels: tuple[str, ...] | None = None
+    ) -> TrackingResult:
+        """One frame: ``boxes`` (N, 4) xyxy are this frame's detections."""
+        p = self.params
+        boxes = np.asarray(boxes, np.float64).reshape(-1, 4)
+        labels = labels if labels is not None else ("rear",) * len(boxes)
+        moved: list[tuple[TrackedVehicle, tuple | None, np.ndarray, np.ndarray]] = []
+        if self._tracks and self._prev is not None and self._prev.shape == gray.shape:
+            flows = median_flow_all(self._prev, gray, [t.box for t in self._tracks], p)
+            moved = [(t, *f) for t, f in zip(self._tracks, flows, strict=True)]
+        else:
+            e = np.zeros((0, 2), np.float32)
+            moved = [(t, None, e, e) for t in self._tracks]
+        used_d: set[int] = set()
+        out: list[TrackedVehicle] = []
+        if moved and len(boxes):
+            ref = np.asarray([nb if nb is not None else t.box for t, nb, _, _ in moved])
+            m = iou_matrix(ref, boxes)
+        else:
+            m = np.zeros((len(moved), len(boxes)))
+        used_t: set[int] = set()
+        for flat in np.argsort(-m, axis=None, kind="stable"):
+            ti, di = divmod(int(flat), max(m.shape[1], 1))
+            if m.size == 0 or m[ti, di] < p.iou_match:
+                break
+            if ti in used_t or di in used_d:
+                continue
+            used_t.add(ti)
+            used_d.add(di)
+            t, _, a, b = moved[ti]
+            out.append(TrackedVehicle(t.track_id, tuple(boxes[di]), "detected", 0, labels[di], a, b))
+        for ti, (t, nb, a, b) in enumerate(moved):
+            if ti in used_t or nb is None or t.n_tracked + 1 > p.N_tracked:
+                continue
+            h, w = gray.shape
+            if nb[2] <= 0 or nb[3] <= 0 or nb[0] >= w or nb[1] >= h:
+                continue
+            out.append(TrackedVehicle(t.track_id, nb, "tracked", t.n_tracked + 1, t.label, a, b))
+        for di in range(len(boxes)):
+            if di not in used_d:
+                out.append(TrackedVehicle(self._next_id, tuple(boxes[di]), "detected", 0, labels[di]))
+                self._next_id += 1
+        out.sort(key=lambda t: t.track_id)
+        self._tracks = out
+        self._prev = gray.copy()
+        return TrackingResult(out)
