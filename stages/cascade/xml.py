@@ -131,4 +131,7 @@ def read_cascade(path: str | Path) -> Cascade:
                 float(s.findtext("stageThreshold")),
             )
         )
-    return Cascade((W, H), feats, stages)
+    sp = c.find("stageParams")
+    hit = float(sp.findtext("minHitRate")) if sp is not None and sp.findtext("minHitRate") else 0.995
+    fa = float(sp.findtext("maxFalseAlarm")) if sp is not None and sp.findtext("maxFalseAlarm") else 0.5
+    return Cascade((W, H), feats, stages, hit, fa)

@@ -1,0 +1,145 @@
+"""Seed 002's own Haar cascade trainer (Narayanan 2013, 3.2): the XML it writes loads in cv2, and cv2
+and the trainer's own evaluation accept exactly the same windows; the shipped cascades too.
+
+The tiny training here runs on the bundled synthetic drives (vehicles from their truth, backgrounds
+with the vehicles masked) so it needs no dev-only data; windows are checked on the real Udacity clip.
+"""
+
+from __future__ import annotations
+
+from pathlib import Path
+
+import cv2
+import numpy as np
+import pytest
+
+from replay.readers import open_recording
+from replay.stacks.cascade import data
+from replay.stacks.cascade.wiring import BUNDLED_CASCADES
+from stages.cascade.haar import IntegralWindows, enumerate_features
+from stages.cascade.train import Background, TrainParams, train_cascade
+from stages.cascade.xml import cascade_to_xml, read_cascade, write_cascade
+from tests.conftest import RECORDINGS
+
+WINDOW = (20, 20)
+
+
+def _cv2_accepts(clf: cv2.CascadeClassifier, windows: np.ndarray) -> np.ndarray:
+    """cv2's verdict on each window alone: the image is the window, one scale, no grouping."""
+    size = (windows.shape[2], windows.shape[1])
+    return np.array([len(clf.detectMultiScale(w, 1.1, 0, 0, size, size)) > 0 for w in windows])
+
+
+def _synthetic_training() -> tuple[np.ndarray, list[Background]]:
+    pos, bgs = [], []
+    for name in ("synth_approach", "synth_cut_in", "synth_receding", "synth_foggy"):
+        for f in open_recording(RECORDINGS / f"{name}.mcap").frames():
+            if f.index % 4:
+                continue
+            gray = cv2.cvtColor(f.image, cv2.COLOR_BGR2GRAY)
+            boxes = [o.box_xyxy for o in f.ground_truth.objects]
+            for o in f.ground_truth.objects:
+                x0, y0, x1, y1 = (int(round(v)) for v in o.box_xyxy)
+                if o.visible and x1 - x0 >= 20 and y1 - y0 >= 20:
+                    w = cv2.resize(gray[y0:y1, x0:x1], WINDOW, interpolation=cv2.INTER_AREA)
+                    pos += [w, w[:, ::-1].copy()]
+            bgs.append(Background(gray, avoid=boxes))
+    return np.stack(pos), bgs
+
+
+def _udacity_windows(window: tuple[int, int], n: int, seed: int = 0) -> np.ndarray:
+    """Random crops at random scales of the real Udacity clip, resized to the window."""
+    rng = np.random.default_rng(seed)
+    frames = [
+        cv2.cvtColor(f.image, cv2.COLOR_BGR2GRAY)
+        for f in open_recording(RECORDINGS / "udacity_vehdet_test_video.mcap").frames(0, 38)
+    ][::6]
+    out = []
+    W, H = window
+    for _ in range(n):
+        g = frames[rng.integers(len(frames))]
+        s = rng.uniform(1.0, 8.0)
+        w, h = int(W * s), int(H * s)
+        x, y = rng.integers(0, g.shape[1] - w), rng.integers(0, g.shape[0] - h)
+        out.append(cv2.resize(g[y : y + h, x : x + w], window, interpolation=cv2.INTER_LINEAR))
+    return np.stack(out)
+
+
+@pytest.fixture(scope="module")
+def tiny(tmp_path_factory: pytest.TempPathFactory):  # type: ignore[no-untyped-def]
+    pos, bgs = _synthetic_training()
+    params = TrainParams(
+        window=WINDOW, numStages=3, numPos=400, numNeg=400, n_features=600, maxWeakCount=12, seed=0
+    )
+    result = train_cascade(pos, bgs, params)
+    path = tmp_path_factory.mktemp("tiny") / "tiny.xml"
+    write_cascade(result.cascade, path)
+    return result, path, pos
+
+
+def test_feature_set_is_viola_jones() -> None:
+    feats = enumerate_features((20, 20))
+    assert set(feats.kind) == {"x2", "y2", "x3", "y3", "x2y2"}
+    # Every feature's weighted area sums to zero: a constant window gives 0.
+    areas = feats.rects[:, :, 2] * feats.rects[:, :, 3]
+    assert np.all((areas * feats.weights).sum(axis=1) == 0)
+    # The integral image's rectangle sums against plain sums.
+    rng = np.random.default_rng(0)
+    win = rng.integers(0, 256, (5, 20, 20)).astype(np.uint8)
+    vals = IntegralWindows.from_crops(win).feature_values(
+        feats.subset(np.arange(0, len(feats), 997)), inv=np.ones(5, np.float32)
+    )
+    sub = feats.subset(np.arange(0, len(feats), 997))
+    for i in range(len(sub)):
+        expect = sum(
+            wt * win[:, y : y + h, x : x + w].reshape(5, -1).sum(1).astype(np.float64)
+            for (x, y, w, h), wt in zip(sub.rects[i], sub.weights[i], strict=True)
+            if wt
+        )
+        assert np.allclose(vals[:, i], expect)
+
+
+def test_tiny_cascade_meets_its_stage_targets(tiny) -> None:  # type: ignore[no-untyped-def]
+    result, _, _ = tiny
+    p = TrainParams(numStages=3)
+    assert len(result.cascade.stages) == 3
+    for st in result.stages:
+        assert st.hit_rate >= p.stage_hit_rate
+        assert st.false_alarm <= p.stage_false_alarm or st.n_weak == 12
+
+
+def test_cv2_and_the_trainer_accept_the_same_windows(tiny) -> None:  # type: ignore[no-untyped-def]
+    result, path, pos = tiny
+    clf = cv2.CascadeClassifier(str(path))
+    assert not clf.empty()
+    assert tuple(clf.getOriginalWindowSize()) == WINDOW
+    windows = np.concatenate([pos[::3], _udacity_windows(WINDOW, 1500)])
+    ours = result.cascade.accept(IntegralWindows.from_crops(windows))
+    theirs = _cv2_accepts(clf, windows)
+    assert 0.05 < ours.mean() < 0.95  # both verdicts occur
+    assert np.array_equal(ours, theirs), f"{(ours != theirs).sum()} of {len(windows)} disagree"
+    # Read back from the XML, the cascade is the same.
+    again = read_cascade(path)
+    assert np.array_equal(again.accept(IntegralWindows.from_crops(windows)), ours)
+    assert cascade_to_xml(again) == path.read_text()
+
+
+SHIPPED = sorted(BUNDLED_CASCADES.glob("*.xml"))
+
+
+@pytest.mark.skipif(not SHIPPED, reason="no shipped cascades")
+@pytest.mark.parametrize("path", SHIPPED, ids=[p.stem for p in SHIPPED])
+def test_shipped_cascades_agree_with_cv2(path: Path) -> None:
+    clf = cv2.CascadeClassifier(str(path))
+    assert not clf.empty()
+    cascade = read_cascade(path)
+    windows = _udacity_windows(cascade.window, 1500, seed=1)
+    if data.available():
+        gti = (
+            data.gti_positives(data.GTI_TEST_FOLDERS)
+            if cascade.window == (20, 20)
+            else data.uiuc(True, False)
+        )
+        windows = np.concatenate([windows, data.windows_from(gti, cascade.window)[::4]])
+    ours = cascade.accept(IntegralWindows.from_crops(windows))
+    assert np.array_equal(ours, _cv2_accepts(clf, windows))
