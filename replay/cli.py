@@ -12,6 +12,7 @@ from collections.abc import Callable, Iterator, Sequence
 from contextlib import contextmanager
 from pathlib import Path
 
+from replay import cascade_cli
 from replay.errors import InputError
 
 BUNDLED_RECORDINGS = Path(__file__).resolve().parent.parent / "recordings"
@@ -82,6 +83,7 @@ def build_parser() -> argparse.ArgumentParser:
     imp.add_argument("--camera", type=Path, help="camera TOML (default: sidecar or a 60 degree estimate)")
     imp.add_argument("-o", "--output", type=Path, required=True)
     imp.add_argument("--frames", type=_frame_range, default=(0, None), metavar="A:B")
+    cascade_cli.add_commands(commands)
     return parser
 
 
@@ -96,6 +98,8 @@ def main(argv: Sequence[str] | None = None) -> int:
             return _run(args)
         if command == "synth":
             return _synth(args)
+        if command in cascade_cli.COMMANDS:
+            return cascade_cli.run(args)
         return _import(args)
     except InputError as exc:
         print(f"replay: error: {exc}", file=sys.stderr)

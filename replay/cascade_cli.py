@@ -1,0 +1,216 @@
+"""Seed 002's commands: ``replay mine`` and ``replay train-cascade`` (Narayanan 2013, 3.3.2 and 3.4).
+
+    replay mine RECORDING... --variant vj_passive -o mined/
+    replay train-cascade POS NEG... -o cascade.xml
+
+``mine`` runs a variant's cascades over recordings and compares them with the truth: the drive's
+ground-truth boxes where it has them, else a stronger teacher detector (the seed-001 ONNX detector,
+``--teacher``: the thesis' automatic-annotation idea). False positives and missed vehicles are written
+as window-sized crops under ``DIR/<cascade>/{false_positives,missed}/`` with a ``manifest.json``.
+
+``train-cascade`` trains a cascade: POS is a folder of vehicle crops, each NEG a folder of background
+images without vehicles, or a folder written by ``mine`` (its ``missed/`` crops join the positives,
+its ``false_positives/`` the negatives). With mined folders the targets are the active ones (0.96 /
+5e-5), else the passive ones (0.92 / 5e-4), unless ``--min-hit-rate`` / ``--max-false-alarm`` say.
+"""
+
+from __future__ import annotations
+
+import argparse
+import json
+import time
+from pathlib import Path
+
+import cv2
+import numpy as np
+
+from replay.errors import InputError
+
+COMMANDS = ("mine", "train-cascade")
+VEHICLE_CLASSES = {"car", "truck", "bus", "motorcycle"}
+
+
+def add_commands(commands: argparse._SubParsersAction) -> None:  # type: ignore[type-arg]
+    mine = commands.add_parser("mine", help="seed 002: mine a cascade variant's false positives and misses")
+    mine.add_argument("recordings", nargs="+", help="MCAP, video file or image folder")
+    mine.add_argument("--variant", required=True, help="a cascade-stack variant (e.g. vj_passive)")
+    mine.add_argument("-o", "--output", type=Path, required=True, help="output folder")
+    mine.add_argument("--every", type=int, default=1, help="every N-th frame (default 1)")
+    mine.add_argument(
+        "--teacher",
+        default="fastestdet",
+        help="ONNX teacher for recordings without truth (default fastestdet)",
+    )
+    mine.add_argument("--teacher-format", default=None, help="fastestdet | yolox | yolov8 (default: by name)")
+    mine.add_argument("--teacher-score", type=float, default=0.4)
+
+    train = commands.add_parser("train-cascade", help="seed 002: train a Haar cascade into OpenCV XML")
+    train.add_argument("positives", type=Path, help="folder of vehicle crops")
+    train.add_argument(
+        "negatives", type=Path, nargs="+", help="folders of backgrounds, or of `replay mine` output"
+    )
+    train.add_argument("-o", "--output", type=Path, required=True, help="cascade .xml to write")
+    train.add_argument("--window", default="20x20", help="WxH (default 20x20; 40x16 for side views)")
+    train.add_argument("--stages", type=int, default=12)
+    train.add_argument("--features", type=int, default=3000)
+    train.add_argument("--num-pos", type=int, default=1500)
+    train.add_argument("--num-neg", type=int, default=1500)
+    train.add_argument("--min-hit-rate", type=float)
+    train.add_argument("--max-false-alarm", type=float)
+    train.add_argument("--seed", type=int, default=0)
+
+
+def run(args: argparse.Namespace) -> int:
+    return _mine(args) if args.command == "mine" else _train(args)
+
+
+def _teacher_boxes(detector, image: np.ndarray, score: float) -> list:  # type: ignore[no-untyped-def]
+    det = detector.detect(image, None)
+    return [
+        tuple(float(v) for v in b)
+        for b, s, n in zip(det.boxes, det.scores, det.class_names, strict=True)
+        if s >= score and n in VEHICLE_CLASSES
+    ]
+
+
+def _mine(args: argparse.Namespace) -> int:
+    from replay.readers import open_recording
+    from replay.stacks.cascade.mining import Mined, mine_frames, write_mined
+    from replay.stacks.cascade.wiring import CascadeStageParams, load_cascade, resolve_cascade
+    from replay.variants import build_params, load_variant
+
+    variant = load_variant(args.variant)
+    if variant.stack != "cascade":
+        raise InputError(variant.source, f"mine needs a cascade-stack variant, this one is {variant.stack!r}")
+    table = dict(variant.stages).get("cascade", {})
+    params = build_params(CascadeStageParams, table, variant.source, "cascade")
+    cascades = {}
+    for name in ("rear", "side"):
+        spec = getattr(params, name)
+        if spec:
+            path = resolve_cascade(spec, variant.source)
+            cascades[name] = (*load_cascade(path), path)
+    teacher = None
+    mined = {name: Mined() for name in cascades}
+    for rec_path in args.recordings:
+        recording = open_recording(rec_path)
+        frames = []
+        for f in recording.frames():
+            if f.index % args.every:
+                continue
+            gray = cv2.cvtColor(f.image, cv2.COLOR_BGR2GRAY)
+            if f.ground_truth is not None:
+                truth = [tuple(o.box_xyxy) for o in f.ground_truth.objects if o.visible]
+                hidden = [tuple(o.box_xyxy) for o in f.ground_truth.objects if not o.visible]
+                how = "ground truth"
+            else:
+                if teacher is None:
+                    teacher = _load_teacher(args)
+                truth, hidden, how = _teacher_boxes(teacher, f.image, args.teacher_score), [], "teacher"
+            frames.append((gray, truth, hidden))
+        for name, (clf, window, _) in cascades.items():
+            # Rear-view truth is what the rear cascade should find; the side cascade is only told
+            # where vehicles are (no side-view labels), so it yields false positives only.
+            views = frames if name == "rear" else [(g, [], t + h) for g, t, h in frames]
+            mined[name].extend(
+                mine_frames(
+                    clf, window, views, params.scaleFactor, params.minNeighbors, f"{rec_path} ({how})"
+                )
+            )
+    for name, m in mined.items():
+        _, window, path = cascades[name]
+        manifest = write_mined(m, args.output / name, window, {"cascade": str(path), "variant": variant.name})
+        print(
+            f"{name}: {m.n_frames} frames, {len(m.false_positives)} false positives, {len(m.missed)} missed"
+            f" -> {manifest}"
+        )
+    return 0
+
+
+def _load_teacher(args: argparse.Namespace):  # type: ignore[no-untyped-def]
+    from replay.models import load_detector
+    from stages.blindspot.detector import DetectorParams
+
+    fmt = args.teacher_format or ("yolox" if "yolox" in args.teacher else "fastestdet")
+    if fmt == "yolox":  # YOLOX-Nano: 416x416, BGR 0..255, letterbox padded with 114
+        params = DetectorParams(
+            model=args.teacher,
+            format="yolox",
+            input_width=416,
+            input_height=416,
+            pixel_scale=1.0,
+            pad_value=114.0,
+            score_threshold=args.teacher_score,
+        )
+    else:
+        params = DetectorParams(model=args.teacher, format=fmt, score_threshold=args.teacher_score)
+    return load_detector(params)
+
+
+def _window(text: str) -> tuple[int, int]:
+    try:
+        w, h = (int(v) for v in text.lower().split("x"))
+    except ValueError:
+        raise InputError(text, "window must be WxH, e.g. 20x20") from None
+    return w, h
+
+
+def _train(args: argparse.Namespace) -> int:
+    from dataclasses import asdict
+
+    from replay.stacks.cascade.mining import read_crops
+    from stages.cascade.train import Background, TrainParams, train_cascade
+    from stages.cascade.xml import write_cascade
+
+    window = _window(args.window)
+    if not args.positives.is_dir():
+        raise InputError(args.positives, "positives folder not found")
+    pos = [read_crops(args.positives, window)]
+    backgrounds, mined_neg, n_mined = [], [], 0
+    for folder in args.negatives:
+        if not folder.is_dir():
+            raise InputError(folder, "negatives folder not found")
+        if (folder / "manifest.json").is_file():
+            pos.append(read_crops(folder / "missed", window))
+            mined_neg.append(read_crops(folder / "false_positives", window))
+            n_mined += 1
+            continue
+        for p in sorted(folder.rglob("*")):
+            img = cv2.imread(str(p), cv2.IMREAD_GRAYSCALE) if p.is_file() else None
+            if img is not None and img.shape[0] >= window[1] and img.shape[1] >= window[0]:
+                backgrounds.append(Background(img))
+    positives = np.concatenate(pos)
+    if len(positives) < 10:
+        raise InputError(args.positives, f"only {len(positives)} positive images")
+    mirrored = np.concatenate([positives, positives[:, :, ::-1]])
+    active = n_mined > 0
+    params = TrainParams(
+        window=window,
+        numStages=args.stages,
+        minHitRate=args.min_hit_rate or (0.96 if active else 0.92),
+        maxFalseAlarmRate=args.max_false_alarm or (5e-5 if active else 5e-4),
+        numPos=args.num_pos,
+        numNeg=args.num_neg,
+        n_features=args.features,
+        seed=args.seed,
+    )
+    extra = np.concatenate(mined_neg) if mined_neg else None
+    t0 = time.perf_counter()
+    result = train_cascade(mirrored, backgrounds, params, extra_negatives=extra, log=print)
+    args.output.parent.mkdir(parents=True, exist_ok=True)
+    write_cascade(result.cascade, args.output)
+    report = {
+        "params": asdict(params),
+        "positives": len(positives),
+        "backgrounds": len(backgrounds),
+        "mined_negatives": 0 if extra is None else len(extra),
+        "stop": result.stop_reason,
+        "seconds": time.perf_counter() - t0,
+        "stages": [asdict(s) for s in result.stages],
+    }
+    args.output.with_suffix(".json").write_text(json.dumps(report, indent=1))
+    print(
+        f"wrote {args.output} ({len(result.cascade.stages)} stages, {result.stop_reason}, "
+        f"{report['seconds']:.0f} s)"
+    )
+    return 0
