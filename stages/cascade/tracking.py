@@ -7,7 +7,9 @@ Each vehicle track keeps its last box. Every frame, good features inside that bo
 kept and scales by the median ratio of their pairwise distances (median flow). The moved boxes are
 then matched to the frame's detections by IoU: a matched track takes the detection's box and is
 ``detected``; an unmatched one keeps the LK box and is ``tracked``; a track ends after ``N_tracked``
-tracked frames without a detection, or when fewer than ``min_points`` points survive. Unmatched
+tracked frames without a detection, or when fewer than ``min_points`` points survive. Departure: only
+a track detected at least ``min_detections`` times is carried by LK (one-frame false detections of
+the cascade would otherwise each live on for N_tracked frames). Unmatched
 detections start new tracks (ids owned by the tracker instance).
 """
 
@@ -34,6 +36,9 @@ class LKParams:
     max_level: int = 3  # pyramid levels above the base
     fb_max_px: float = 1.0  # forward-backward error limit
     min_points: int = 4
+    # A track is carried by LK only after this many detections (not in the thesis: a single false
+    # detection would otherwise live on for N_tracked frames; 2 keeps one-frame false alarms short).
+    min_detections: int = 2
 
 
 @dataclass(frozen=True)
@@ -45,6 +50,7 @@ class TrackedVehicle:
     state: str  # "detected" or "tracked"
     n_tracked: int  # consecutive frames without a detection
     label: str = "rear"  # the cascade that found it
+    hits: int = 1  # detections so far
     flow_from: np.ndarray = field(default_factory=lambda: np.zeros((0, 2), np.float32))
     flow_to: np.ndarray = field(default_factory=lambda: np.zeros((0, 2), np.float32))
 
@@ -169,14 +175,16 @@ class LKTracker:
             used_t.add(ti)
             used_d.add(di)
             t, _, a, b = moved[ti]
-            out.append(TrackedVehicle(t.track_id, tuple(boxes[di]), "detected", 0, labels[di], a, b))
+            out.append(
+                TrackedVehicle(t.track_id, tuple(boxes[di]), "detected", 0, labels[di], t.hits + 1, a, b)
+            )
         for ti, (t, nb, a, b) in enumerate(moved):
-            if ti in used_t or nb is None or t.n_tracked + 1 > p.N_tracked:
+            if ti in used_t or nb is None or t.n_tracked + 1 > p.N_tracked or t.hits < p.min_detections:
                 continue
             h, w = gray.shape
             if nb[2] <= 0 or nb[3] <= 0 or nb[0] >= w or nb[1] >= h:
                 continue
-            out.append(TrackedVehicle(t.track_id, nb, "tracked", t.n_tracked + 1, t.label, a, b))
+            out.append(TrackedVehicle(t.track_id, nb, "tracked", t.n_tracked + 1, t.label, t.hits, a, b))
         for di in range(len(boxes)):
             if di not in used_d:
                 out.append(TrackedVehicle(self._next_id, tuple(boxes[di]), "detected", 0, labels[di]))

@@ -1,0 +1,99 @@
+"""The shipped cascades on data held apart from training (Narayanan 2013, Table 5-2: TDR, FPR, AFF).
+
+Trained by scripts/train_cascades.py (see its docstring and replay/stacks/cascade/data.py for the
+splits); nothing here was used to train, mine or choose a parameter. Real held-out crops: rear on
+GTI_Left + CBCL 413-516 + GTI non-vehicles 3101-3900, side on UIUC pos-440..549 + neg-400..499 (dev-only
+data: skipped without it). Synthetic: front-camera drives of seed 0 (training used seeds 100, 101).
+"""
+
+from __future__ import annotations
+
+import json
+
+import cv2
+import pytest
+
+from replay.stacks.cascade import data
+from replay.stacks.cascade.evaluate import evaluate
+from replay.stacks.cascade.synth_frames import synth_frames
+from replay.stacks.cascade.wiring import BUNDLED_CASCADES, load_cascade
+from stages.cascade.detect import detect_one
+from stages.cascade.metrics import DetectionMetrics, iou_matrix, match_frame, summarise
+
+KINDS = ("rear", "side")
+MODES = ("passive", "active")
+REPORT = BUNDLED_CASCADES / "training.json"
+needs_data = pytest.mark.skipif(not data.available(), reason="dev-only vehicle crops absent")
+pytestmark = pytest.mark.skipif(not REPORT.is_file(), reason="no shipped cascades")
+
+
+def held_out(kind: str) -> list[data.CropSet]:
+    if kind == "rear":
+        return [
+            data.gti_positives(data.GTI_TEST_FOLDERS),
+            data.cbcl_positives(False),
+            data.gti_negatives(False),
+        ]
+    return [data.uiuc(True, False), data.uiuc(False, False)]
+
+
+@pytest.fixture(scope="module")
+def real() -> dict[tuple[str, str], DetectionMetrics]:
+    out = {}
+    for kind in KINDS:
+        sets = held_out(kind)
+        for mode in MODES:
+            clf, window = load_cascade(BUNDLED_CASCADES / f"{kind}_{mode}.xml")
+            out[kind, mode] = evaluate(clf, window, sets)
+    return out
+
+
+@pytest.fixture(scope="module")
+def synthetic() -> dict[str, DetectionMetrics]:
+    """The rear cascade on synthetic front-camera drives (seed 0), vehicles of at least 20x20 px."""
+    frames = list(synth_frames(("approach", "cut_in", "receding", "curved"), (0,), every=10))
+    out = {}
+    for mode in MODES:
+        clf, window = load_cascade(BUNDLED_CASCADES / f"rear_{mode}.xml")
+        counts = []
+        for gray, truth, ignore in frames:
+            boxes = [tuple(b) for b in detect_one(clf, gray, window, 1.1, 3)[0]]
+            c = match_frame(boxes, truth)
+            matched = {d for d, _ in c.matched}
+            # A detection on a vehicle too small or hidden to count is neither true nor false.
+            false = [
+                b
+                for d, b in enumerate(boxes)
+                if d not in matched and not (ignore and iou_matrix([b], ignore).max() >= 0.5)
+            ]
+            counts.append(type(c)(c.true, len(false), c.missed, c.matched))
+        out[mode] = summarise(counts)
+    return out
+
+
+def test_shipped_cascades_load_in_cv2() -> None:
+    for kind in KINDS:
+        for mode in MODES:
+            clf = cv2.CascadeClassifier(str(BUNDLED_CASCADES / f"{kind}_{mode}.xml"))
+            assert not clf.empty()
+
+
+@needs_data
+def test_held_out_numbers_are_the_recorded_ones(real) -> None:  # type: ignore[no-untyped-def]
+    """The numbers in replay/cascades/training.json (and the README) are what the cascades give."""
+    report = json.loads(REPORT.read_text())["cascades"]
+    for (kind, mode), m in real.items():
+        rec = report[kind][mode]["held_out"]
+        print(
+            f"{kind} {mode}: TDR {m.TDR:.3f} FPR {m.FPR:.3f} AFF {m.AFF:.3f} ATF {m.ATF:.3f} AFV {m.AFV:.3f}"
+        )
+        for key in ("TDR", "FPR", "AFF"):
+            assert getattr(m, key) == pytest.approx(rec[key]), (kind, mode, key)
+
+
+@needs_data
+@pytest.mark.parametrize("kind", KINDS)
+def test_cascades_find_held_out_vehicles(real, kind: str) -> None:  # type: ignore[no-untyped-def]
+    """Each cascade finds most held-out vehicles of its view (floor: half; the thesis reports 98.6 %)."""
+    for mode in MODES:
+        assert real[kind, mode].TDR >= 0.5, (kind, mode, real[kind, mode].TDR)
