@@ -173,6 +173,7 @@ def main(argv: list[str] | None = None) -> int:
             results[mode]["held_out"] = {"sets": [t.source for t in tests], **m.as_dict()}
             print(f"  {kind} {mode} held out: TDR {m.TDR:.3f} FPR {m.FPR:.3f} AFF {m.AFF:.3f}", flush=True)
         report["cascades"][kind] = results
+        (out / "training.json").write_text(json.dumps(report, indent=1, default=float))  # so far
     report["total_seconds"] = time.perf_counter() - t_all
     (out / "training.json").write_text(json.dumps(report, indent=1, default=float))
     print(f"total {report['total_seconds']:.0f} s", flush=True)

@@ -15,7 +15,8 @@ from replay.stacks.cascade.wiring import BUNDLED_CASCADES
 from tests.conftest import RECORDINGS, run_cli
 
 pytestmark = pytest.mark.skipif(
-    not (BUNDLED_CASCADES / "rear_passive.xml").is_file(), reason="no shipped cascades"
+    not all((BUNDLED_CASCADES / f"{k}_passive.xml").is_file() for k in ("rear", "side")),
+    reason="no shipped cascades",
 )
 
 

@@ -97,3 +97,52 @@ def test_cascades_find_held_out_vehicles(real, kind: str) -> None:  # type: igno
     """Each cascade finds most held-out vehicles of its view (floor: half; the thesis reports 98.6 %)."""
     for mode in MODES:
         assert real[kind, mode].TDR >= 0.5, (kind, mode, real[kind, mode].TDR)
+
+
+def _frames_metrics(clf, window, frames) -> DetectionMetrics:  # type: ignore[no-untyped-def]
+    counts = []
+    for gray, truth, ignore in frames:
+        boxes = [tuple(b) for b in detect_one(clf, gray, window, 1.1, 3)[0]]
+        c = match_frame(boxes, truth)
+        matched = {d for d, _ in c.matched}
+        false = [
+            b
+            for d, b in enumerate(boxes)
+            if d not in matched and not (ignore and iou_matrix([b], ignore).max() >= 0.5)
+        ]
+        counts.append(type(c)(c.true, len(false), c.missed, c.matched))
+    return summarise(counts)
+
+
+def udacity_frames() -> list:
+    """The real Udacity clip's frames labelled by hand (tests/data/udacity_vehdet_vehicles.json)."""
+    from pathlib import Path
+
+    from replay.readers import open_recording
+
+    root = Path(__file__).resolve().parents[1]
+    lab = json.loads((root / "tests/data/udacity_vehdet_vehicles.json").read_text())
+    frames = {f.index: f for f in open_recording(root / lab["recording"]).frames()}
+    return [
+        (
+            cv2.cvtColor(frames[int(k)].image, cv2.COLOR_BGR2GRAY),
+            [tuple(b) for b in boxes],
+            [tuple(b) for b in lab["ignore"]],
+        )
+        for k, boxes in lab["frames"].items()
+    ]
+
+
+def test_rear_cascades_on_synthetic_drives_and_real_labelled_frames(synthetic) -> None:  # type: ignore[no-untyped-def]
+    """Numbers for the README: the rear cascades on seed-0 synthetic drives and the hand-labelled
+    Udacity frames (min-neighbours 3)."""
+    ud = udacity_frames()
+    for mode in MODES:
+        clf, window = load_cascade(BUNDLED_CASCADES / f"rear_{mode}.xml")
+        u = _frames_metrics(clf, window, ud)
+        s = synthetic[mode]
+        print(
+            f"rear {mode}: synthetic TDR {s.TDR:.3f} FPR {s.FPR:.3f} AFF {s.AFF:.2f}; "
+            f"Udacity TDR {u.TDR:.3f} FPR {u.FPR:.3f} AFF {u.AFF:.2f}"
+        )
+        assert s.actual > 20 and u.actual == 8

@@ -169,7 +169,12 @@ def test_bad_cascade_file_is_one_line_and_exit_2(tmp_path: Path, content: str | 
     _one_line_error(result, bad, "not found" if content is None else "not an OpenCV cascade")
 
 
-@pytest.mark.skipif(not (BUNDLED_CASCADES / "rear_passive.xml").is_file(), reason="no shipped cascades")
+@pytest.mark.skipif(
+    not all(
+        (BUNDLED_CASCADES / f"{k}_{m}.xml").is_file() for k in ("rear", "side") for m in ("passive", "active")
+    ),
+    reason="no shipped cascades",
+)
 def test_stack_end_to_end_into_the_rrd(tmp_path: Path) -> None:
     """Both variants side by side with a seed-001 variant on a synthetic drive: the issue's entities."""
     out = tmp_path / "run.rrd"
