@@ -56,7 +56,8 @@ def test_mine_then_train_cascade(tmp_path: Path) -> None:
     for name, window in (("rear", [20, 20]), ("side", [40, 16])):
         manifest = json.loads((mined / name / "manifest.json").read_text())
         assert manifest["window"] == window
-        assert manifest["n_frames"] == 15
+        n = sum(1 for _ in open_recording(RECORDINGS / "synth_approach.mcap").frames())
+        assert manifest["n_frames"] == len(range(0, n, 10))
         files = [c["file"] for c in manifest["crops"]]
         assert len(files) == manifest["n_false_positives"] + manifest["n_missed"]
         for f in files:

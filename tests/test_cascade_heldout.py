@@ -146,3 +146,14 @@ def test_rear_cascades_on_synthetic_drives_and_real_labelled_frames(synthetic) -
             f"Udacity TDR {u.TDR:.3f} FPR {u.FPR:.3f} AFF {u.AFF:.2f}"
         )
         assert s.actual > 20 and u.actual == 8
+
+
+@needs_data
+@pytest.mark.parametrize("kind", KINDS)
+def test_active_cuts_false_positives_at_the_same_detection_rate(real, kind: str) -> None:  # type: ignore[no-untyped-def]
+    """Thesis Table 5-2: FPR 0.24 -> 0.11 at TDR 98.6 -> 98.8 %. Here: the active FPR at most 3/4 of
+    the passive one ("clearly below"), and the active TDR no more than 2 points below the passive."""
+    p, a = real[kind, "passive"], real[kind, "active"]
+    assert a.FPR <= 0.75 * p.FPR, (p.FPR, a.FPR)
+    assert a.TDR >= p.TDR - 0.02, (p.TDR, a.TDR)
+    assert a.AFF < p.AFF

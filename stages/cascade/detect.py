@@ -48,6 +48,9 @@ def detect_one(
     )
     rects = np.asarray(rects, np.float64).reshape(-1, 4)
     neigh = np.asarray(neigh, np.int64).reshape(-1)
+    # cv2 scans in parallel threads: the order of its boxes varies from run to run; sort it.
+    order = np.lexsort((neigh, rects[:, 3], rects[:, 2], rects[:, 0], rects[:, 1])) if len(rects) else []
+    rects, neigh = rects[order], neigh[order]
     boxes = np.column_stack([rects[:, 0], rects[:, 1], rects[:, 0] + rects[:, 2], rects[:, 1] + rects[:, 3]])
     return boxes.reshape(-1, 4), neigh
 

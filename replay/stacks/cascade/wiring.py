@@ -48,8 +48,11 @@ def load_cascade(path: str | Path) -> tuple[cv2.CascadeClassifier, tuple[int, in
     try:
         clf = cv2.CascadeClassifier(str(path))
         empty = clf.empty()
-    except cv2.error as exc:
-        raise InputError(path, f"not an OpenCV cascade ({str(exc).strip().splitlines()[-1]})") from None
+    except (cv2.error, SystemError) as exc:  # cv2 wraps a parse error in a SystemError
+        cause = exc.__cause__ or exc.__context__ or exc
+        text = str(cause).strip().splitlines()
+        reason = text[-1].split("error: ")[-1] if text else type(exc).__name__
+        raise InputError(path, f"not an OpenCV cascade ({reason})") from None
     if empty:
         raise InputError(path, "not an OpenCV cascade (cv2.CascadeClassifier loaded nothing)")
     size = clf.getOriginalWindowSize()
