@@ -67,12 +67,25 @@ def roc(
     min_neighbours: Iterable[int],
     scaleFactor: float = 1.1,
 ) -> list[dict[str, float]]:
-    """TDR and FPR over a sweep of min-neighbours (the ROC of section 5)."""
-    rows = []
-    for n in min_neighbours:
-        m = evaluate(classifier, window, crops, scaleFactor, n)
-        rows.append({"minNeighbors": n, **m.as_dict()})
-    return rows
+    """TDR and FPR over a sweep of min-neighbours (the ROC of chapter 5).
+
+    One scan per image with min-neighbours 0 (cv2's raw candidates), then cv2.groupRectangles at
+    each threshold with eps 0.2: exactly what detectMultiScale does for that min-neighbours.
+    """
+    sweep = list(min_neighbours)
+    counts: dict[int, list[FrameCounts]] = {n: [] for n in sweep}
+    for cs in crops:
+        for im, box in zip(cs.images, cs.boxes, strict=True):
+            img, truth = padded(im, box)
+            raw = classifier.detectMultiScale(
+                img, scaleFactor=scaleFactor, minNeighbors=0, minSize=tuple(window)
+            )
+            raw = [list(map(int, r)) for r in np.asarray(raw).reshape(-1, 4)]
+            for n in sweep:
+                rects = raw if n == 0 else list(cv2.groupRectangles(raw, n, 0.2)[0]) if raw else []
+                boxes = [(x, y, x + w, y + h) for x, y, w, h in rects]
+                counts[n].append(match_frame(boxes, truth))
+    return [{"minNeighbors": n, **summarise(counts[n]).as_dict()} for n in sweep]
 
 
 def as_gray(image: np.ndarray) -> np.ndarray:
