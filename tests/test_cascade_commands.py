@@ -96,3 +96,21 @@ def test_train_cascade_bad_folder_is_one_line(tmp_path: Path) -> None:
     r = run_cli("train-cascade", str(tmp_path / "nope"), str(tmp_path), "-o", str(tmp_path / "x.xml"))
     assert r.returncode == 2
     assert len(r.stderr.strip().splitlines()) == 1 and "nope" in r.stderr
+
+
+def test_mine_with_the_teacher_where_there_is_no_truth(tmp_path: Path) -> None:
+    """A real clip without truth: the seed-001 ONNX detector labels the vehicles (automatic annotation)."""
+    r = run_cli(
+        "mine",
+        str(RECORDINGS / "udacity_vehdet_test_video.mcap"),
+        "--variant",
+        "vj_passive",
+        "-o",
+        str(tmp_path),
+        "--every",
+        "19",
+    )
+    assert r.returncode == 0, r.stderr
+    manifest = json.loads((tmp_path / "rear" / "manifest.json").read_text())
+    assert manifest["n_frames"] == 2
+    assert all("(teacher)" in c["source"] for c in manifest["crops"])
