@@ -23,915 +23,934 @@
     <!-- stage 0 -->
     <_>
       <maxWeakCount>9</maxWeakCount>
-      <stageThreshold>-1.5232611894607544</stageThreshold>
+      <stageThreshold>-1.541454792022705</stageThreshold>
       <weakClassifiers>
         <_>
-          <internalNodes>0 -1 61 0.000563950277864933</internalNodes>
-          <leafValues>-0.3949388861656189 0.7226760983467102</leafValues>
+          <internalNodes>0 -1 56 0.000563950277864933</internalNodes>
+          <leafValues>-0.39368894696235657 0.7162014842033386</leafValues>
         </_>
         <_>
-          <internalNodes>0 -1 20 -0.005178311839699745</internalNodes>
-          <leafValues>0.3734171986579895 -0.6029592156410217</leafValues>
+          <internalNodes>0 -1 25 -0.005178311839699745</internalNodes>
+          <leafValues>0.36934369802474976 -0.6022067666053772</leafValues>
         </_>
         <_>
-          <internalNodes>0 -1 134 -0.0025224112905561924</internalNodes>
-          <leafValues>0.4926378130912781 -0.36243051290512085</leafValues>
+          <internalNodes>0 -1 133 -0.002521367045119405</internalNodes>
+          <leafValues>0.4954087436199188 -0.36341312527656555</leafValues>
         </_>
         <_>
-          <internalNodes>0 -1 51 0.021329304203391075</internalNodes>
-          <leafValues>-0.4068411886692047 0.39476609230041504</leafValues>
+          <internalNodes>0 -1 46 0.02082255482673645</internalNodes>
+          <leafValues>-0.4078592360019684 0.3839479088783264</leafValues>
         </_>
         <_>
-          <internalNodes>0 -1 66 0.0010191709734499454</internalNodes>
-          <leafValues>-0.27001631259918213 0.5616487264633179</leafValues>
+          <internalNodes>0 -1 60 0.0010724992025643587</internalNodes>
+          <leafValues>-0.2672567069530487 0.5732609033584595</leafValues>
         </_>
         <_>
-          <internalNodes>0 -1 103 -0.006195293739438057</internalNodes>
-          <leafValues>0.31672850251197815 -0.45184406638145447</leafValues>
+          <internalNodes>0 -1 100 -0.006195293739438057</internalNodes>
+          <leafValues>0.3160930275917053 -0.44705936312675476</leafValues>
         </_>
         <_>
-          <internalNodes>0 -1 124 -0.003385215997695923</internalNodes>
-          <leafValues>0.594957172870636 -0.22907882928848267</leafValues>
+          <internalNodes>0 -1 106 0.09420197457075119</internalNodes>
+          <leafValues>-0.24421554803848267 0.5757943391799927</leafValues>
         </_>
         <_>
-          <internalNodes>0 -1 109 0.08878394961357117</internalNodes>
-          <leafValues>-0.22505100071430206 0.5583668947219849</leafValues>
+          <internalNodes>0 -1 15 0.0054293544963002205</internalNodes>
+          <leafValues>-0.39424970746040344 0.41678327322006226</leafValues>
         </_>
         <_>
-          <internalNodes>0 -1 13 0.007119304966181517</internalNodes>
-          <leafValues>-0.35808488726615906 0.4256148934364319</leafValues>
+          <internalNodes>0 -1 103 0.0013969064457342029</internalNodes>
+          <leafValues>-0.3232029676437378 0.44417157769203186</leafValues>
         </_>
       </weakClassifiers>
     </_>
     <!-- stage 1 -->
     <_>
-      <maxWeakCount>12</maxWeakCount>
-      <stageThreshold>-1.2345937490463257</stageThreshold>
+      <maxWeakCount>11</maxWeakCount>
+      <stageThreshold>-1.1280378103256226</stageThreshold>
       <weakClassifiers>
         <_>
-          <internalNodes>0 -1 61 0.0012530696112662554</internalNodes>
-          <leafValues>-0.27862492203712463 0.6396641731262207</leafValues>
+          <internalNodes>0 -1 56 0.0012543951161205769</internalNodes>
+          <leafValues>-0.29341113567352295 0.6981182098388672</leafValues>
         </_>
         <_>
-          <internalNodes>0 -1 32 -0.01376338116824627</internalNodes>
-          <leafValues>0.49522972106933594 -0.36714982986450195</leafValues>
+          <internalNodes>0 -1 30 0.009229140356183052</internalNodes>
+          <leafValues>-0.5151410102844238 0.33828288316726685</leafValues>
         </_>
         <_>
-          <internalNodes>0 -1 55 0.03341381624341011</internalNodes>
-          <leafValues>-0.3435958921909332 0.4271710216999054</leafValues>
+          <internalNodes>0 -1 131 0.002219651360064745</internalNodes>
+          <leafValues>-0.3588625490665436 0.45491865277290344</leafValues>
         </_>
         <_>
-          <internalNodes>0 -1 80 -0.0025185069534927607</internalNodes>
-          <leafValues>0.5076324343681335 -0.31029000878334045</leafValues>
+          <internalNodes>0 -1 50 0.031554073095321655</internalNodes>
+          <leafValues>-0.38026905059814453 0.44267934560775757</leafValues>
         </_>
         <_>
-          <internalNodes>0 -1 62 0.001063509494997561</internalNodes>
-          <leafValues>-0.19518405199050903 0.637371838092804</leafValues>
+          <internalNodes>0 -1 62 0.0016669775359332561</internalNodes>
+          <leafValues>-0.25452709197998047 0.6021835207939148</leafValues>
         </_>
         <_>
-          <internalNodes>0 -1 19 0.009226363152265549</internalNodes>
-          <leafValues>-0.4295502007007599 0.3373069167137146</leafValues>
+          <internalNodes>0 -1 57 0.0007252139039337635</internalNodes>
+          <leafValues>-0.2754743695259094 0.6444916725158691</leafValues>
         </_>
         <_>
-          <internalNodes>0 -1 57 0.09929175674915314</internalNodes>
-          <leafValues>-0.22617459297180176 0.5512375235557556</leafValues>
+          <internalNodes>0 -1 92 0.005297358613461256</internalNodes>
+          <leafValues>-0.16751281917095184 0.7015716433525085</leafValues>
         </_>
         <_>
-          <internalNodes>0 -1 43 0.06326420605182648</internalNodes>
-          <leafValues>-0.2735673487186432 0.4639996290206909</leafValues>
+          <internalNodes>0 -1 107 -0.010672539472579956</internalNodes>
+          <leafValues>0.5912030935287476 -0.18396644294261932</leafValues>
         </_>
         <_>
-          <internalNodes>0 -1 132 0.0032387105748057365</internalNodes>
-          <leafValues>-0.23857411742210388 0.49800345301628113</leafValues>
+          <internalNodes>0 -1 97 -0.013299459591507912</internalNodes>
+          <leafValues>0.3820626139640808 -0.3301953375339508</leafValues>
         </_>
         <_>
-          <internalNodes>0 -1 107 0.0013965549878776073</internalNodes>
-          <leafValues>-0.32131659984588623 0.42981579899787903</leafValues>
+          <internalNodes>0 -1 25 -0.004903717897832394</internalNodes>
+          <leafValues>0.20420408248901367 -0.5561496615409851</leafValues>
         </_>
         <_>
-          <internalNodes>0 -1 113 -0.014071080833673477</internalNodes>
-          <leafValues>0.5791641473770142 -0.19694066047668457</leafValues>
-        </_>
-        <_>
-          <internalNodes>0 -1 131 0.014146531000733376</internalNodes>
-          <leafValues>-0.28804710507392883 0.39819541573524475</leafValues>
+          <internalNodes>0 -1 90 0.002301405882462859</internalNodes>
+          <leafValues>-0.17099997401237488 0.75590580701828</leafValues>
         </_>
       </weakClassifiers>
     </_>
     <!-- stage 2 -->
     <_>
-      <maxWeakCount>13</maxWeakCount>
-      <stageThreshold>-1.465404748916626</stageThreshold>
+      <maxWeakCount>14</maxWeakCount>
+      <stageThreshold>-1.448155403137207</stageThreshold>
       <weakClassifiers>
         <_>
-          <internalNodes>0 -1 135 -0.015495401807129383</internalNodes>
-          <leafValues>0.44479578733444214 -0.40520820021629333</leafValues>
+          <internalNodes>0 -1 49 -0.01542159728705883</internalNodes>
+          <leafValues>0.42015528678894043 -0.4127376079559326</leafValues>
         </_>
         <_>
-          <internalNodes>0 -1 78 -0.004541757516562939</internalNodes>
-          <leafValues>0.4743620753288269 -0.3401453495025635</leafValues>
+          <internalNodes>0 -1 2 -0.0011725379154086113</internalNodes>
+          <leafValues>0.6177076101303101 -0.28012633323669434</leafValues>
         </_>
         <_>
-          <internalNodes>0 -1 55 0.01240511704236269</internalNodes>
-          <leafValues>-0.4593132436275482 0.3137888014316559</leafValues>
+          <internalNodes>0 -1 46 0.03084903582930565</internalNodes>
+          <leafValues>-0.37287813425064087 0.4251466989517212</leafValues>
         </_>
         <_>
-          <internalNodes>0 -1 1 -0.0011975805973634124</internalNodes>
-          <leafValues>0.5400881171226501 -0.25078943371772766</leafValues>
+          <internalNodes>0 -1 57 0.0010634779464453459</internalNodes>
+          <leafValues>-0.22200411558151245 0.5815120339393616</leafValues>
         </_>
         <_>
-          <internalNodes>0 -1 62 0.0010654630605131388</internalNodes>
-          <leafValues>-0.22148701548576355 0.6007190346717834</leafValues>
+          <internalNodes>0 -1 74 -0.0032961375545710325</internalNodes>
+          <leafValues>0.394965261220932 -0.31351137161254883</leafValues>
         </_>
         <_>
-          <internalNodes>0 -1 0 0.0004932649899274111</internalNodes>
-          <leafValues>0.1785765439271927 -0.7377026677131653</leafValues>
+          <internalNodes>0 -1 105 -0.02608094923198223</internalNodes>
+          <leafValues>0.5932334661483765 -0.1922592967748642</leafValues>
         </_>
         <_>
-          <internalNodes>0 -1 34 4.096904012840241e-05</internalNodes>
-          <leafValues>-0.585997462272644 0.1754751056432724</leafValues>
+          <internalNodes>0 -1 88 0.019468197599053383</internalNodes>
+          <leafValues>-0.24493233859539032 0.44658511877059937</leafValues>
         </_>
         <_>
-          <internalNodes>0 -1 15 -0.0036581975873559713</internalNodes>
-          <leafValues>-0.7019688487052917 0.1376505196094513</leafValues>
+          <internalNodes>0 -1 54 0.05490854009985924</internalNodes>
+          <leafValues>-0.27318572998046875 0.39731380343437195</leafValues>
         </_>
         <_>
-          <internalNodes>0 -1 93 0.013024332001805305</internalNodes>
-          <leafValues>-0.31064823269844055 0.35408854484558105</leafValues>
+          <internalNodes>0 -1 29 -0.009239115752279758</internalNodes>
+          <leafValues>0.23079198598861694 -0.44486576318740845</leafValues>
         </_>
         <_>
-          <internalNodes>0 -1 10 -0.0012116243597120047</internalNodes>
-          <leafValues>0.35991573333740234 -0.3141314387321472</leafValues>
+          <internalNodes>0 -1 106 0.06199728697538376</internalNodes>
+          <leafValues>-0.2816627025604248 0.39590466022491455</leafValues>
         </_>
         <_>
-          <internalNodes>0 -1 44 0.034209880977869034</internalNodes>
-          <leafValues>-0.34157079458236694 0.3277668058872223</leafValues>
+          <internalNodes>0 -1 15 0.012081069871783257</internalNodes>
+          <leafValues>-0.2716515362262726 0.4719740152359009</leafValues>
         </_>
         <_>
-          <internalNodes>0 -1 118 -0.07811474800109863</internalNodes>
-          <leafValues>0.702860414981842 -0.14745303988456726</leafValues>
+          <internalNodes>0 -1 27 0.004604359157383442</internalNodes>
+          <leafValues>-0.22472664713859558 0.4675008952617645</leafValues>
         </_>
         <_>
-          <internalNodes>0 -1 35 0.006731143221259117</internalNodes>
-          <leafValues>0.16430222988128662 -0.6904993653297424</leafValues>
+          <internalNodes>0 -1 56 0.0009557101875543594</internalNodes>
+          <leafValues>-0.2219548374414444 0.4577884078025818</leafValues>
+        </_>
+        <_>
+          <internalNodes>0 -1 5 0.0011313993018120527</internalNodes>
+          <leafValues>0.1482991874217987 -0.8288401961326599</leafValues>
         </_>
       </weakClassifiers>
     </_>
     <!-- stage 3 -->
     <_>
-      <maxWeakCount>13</maxWeakCount>
-      <stageThreshold>-1.388473629951477</stageThreshold>
+      <maxWeakCount>14</maxWeakCount>
+      <stageThreshold>-1.252729058265686</stageThreshold>
       <weakClassifiers>
         <_>
-          <internalNodes>0 -1 20 -0.013272643089294434</internalNodes>
-          <leafValues>0.38817480206489563 -0.4545479714870453</leafValues>
+          <internalNodes>0 -1 41 0.00634380429983139</internalNodes>
+          <leafValues>-0.4438430070877075 0.32778412103652954</leafValues>
         </_>
         <_>
-          <internalNodes>0 -1 53 -0.017552386969327927</internalNodes>
-          <leafValues>0.401965469121933 -0.37315794825553894</leafValues>
+          <internalNodes>0 -1 135 -0.017591990530490875</internalNodes>
+          <leafValues>0.3910501003265381 -0.3623550236225128</leafValues>
         </_>
         <_>
-          <internalNodes>0 -1 77 -0.00508628785610199</internalNodes>
-          <leafValues>0.5654069185256958 -0.25977128744125366</leafValues>
+          <internalNodes>0 -1 129 0.017383109778165817</internalNodes>
+          <leafValues>-0.2902425229549408 0.4463180899620056</leafValues>
         </_>
         <_>
-          <internalNodes>0 -1 13 0.012766385450959206</internalNodes>
-          <leafValues>-0.2663736343383789 0.5597895383834839</leafValues>
+          <internalNodes>0 -1 102 0.056087788194417953</internalNodes>
+          <leafValues>-0.26009559631347656 0.5202228426933289</leafValues>
         </_>
         <_>
-          <internalNodes>0 -1 67 0.001726876595057547</internalNodes>
-          <leafValues>-0.22475630044937134 0.5451937317848206</leafValues>
+          <internalNodes>0 -1 11 -0.0027189631946384907</internalNodes>
+          <leafValues>0.46425309777259827 -0.2785964906215668</leafValues>
         </_>
         <_>
-          <internalNodes>0 -1 76 -0.001779745565727353</internalNodes>
-          <leafValues>-0.7551865577697754 0.1938914805650711</leafValues>
+          <internalNodes>0 -1 18 -0.0033284835517406464</internalNodes>
+          <leafValues>-0.5926026701927185 0.19353395700454712</leafValues>
         </_>
         <_>
-          <internalNodes>0 -1 117 0.03078485280275345</internalNodes>
-          <leafValues>-0.22867807745933533 0.6421989798545837</leafValues>
+          <internalNodes>0 -1 1 0.0004968941211700439</internalNodes>
+          <leafValues>0.14825710654258728 -0.7592518329620361</leafValues>
         </_>
         <_>
-          <internalNodes>0 -1 108 -0.024717852473258972</internalNodes>
-          <leafValues>0.5448142290115356 -0.18961593508720398</leafValues>
+          <internalNodes>0 -1 77 -0.0018058177083730698</internalNodes>
+          <leafValues>0.3580388128757477 -0.3573041260242462</leafValues>
         </_>
         <_>
-          <internalNodes>0 -1 10 -0.002634946722537279</internalNodes>
-          <leafValues>0.4363625943660736 -0.2507498562335968</leafValues>
+          <internalNodes>0 -1 126 -0.0026454420294612646</internalNodes>
+          <leafValues>0.5265636444091797 -0.2167423814535141</leafValues>
         </_>
         <_>
-          <internalNodes>0 -1 76 0.0013184554409235716</internalNodes>
-          <leafValues>0.16772925853729248 -0.6658161282539368</leafValues>
+          <internalNodes>0 -1 62 -0.0027434327639639378</internalNodes>
+          <leafValues>0.6731101870536804 -0.12883387506008148</leafValues>
         </_>
         <_>
-          <internalNodes>0 -1 125 -0.0013527030823752284</internalNodes>
-          <leafValues>0.4537777304649353 -0.22991931438446045</leafValues>
+          <internalNodes>0 -1 62 0.0012170583941042423</internalNodes>
+          <leafValues>-0.2380496710538864 0.42649155855178833</leafValues>
         </_>
         <_>
-          <internalNodes>0 -1 34 7.731615914963186e-05</internalNodes>
-          <leafValues>-0.543581485748291 0.18093816936016083</leafValues>
+          <internalNodes>0 -1 6 -0.0012599843321368098</internalNodes>
+          <leafValues>-0.7604597806930542 0.1373625099658966</leafValues>
         </_>
         <_>
-          <internalNodes>0 -1 72 0.002719403710216284</internalNodes>
-          <leafValues>-0.2285856008529663 0.4520593285560608</leafValues>
+          <internalNodes>0 -1 111 -0.03440999984741211</internalNodes>
+          <leafValues>0.4551481008529663 -0.2215132713317871</leafValues>
+        </_>
+        <_>
+          <internalNodes>0 -1 55 0.0003487194480840117</internalNodes>
+          <leafValues>-0.20516598224639893 0.4338836073875427</leafValues>
         </_>
       </weakClassifiers>
     </_>
     <!-- stage 4 -->
     <_>
-      <maxWeakCount>13</maxWeakCount>
-      <stageThreshold>-1.308353066444397</stageThreshold>
+      <maxWeakCount>14</maxWeakCount>
+      <stageThreshold>-1.501848816871643</stageThreshold>
       <weakClassifiers>
         <_>
-          <internalNodes>0 -1 51 0.030835364013910294</internalNodes>
-          <leafValues>-0.38333702087402344 0.43416619300842285</leafValues>
+          <internalNodes>0 -1 38 8.17117397673428e-05</internalNodes>
+          <leafValues>-0.6503925323486328 0.23399558663368225</leafValues>
         </_>
         <_>
-          <internalNodes>0 -1 11 0.0018861982971429825</internalNodes>
-          <leafValues>-0.4014950096607208 0.3089095652103424</leafValues>
+          <internalNodes>0 -1 13 0.002068523084744811</internalNodes>
+          <leafValues>-0.41280263662338257 0.31144842505455017</leafValues>
         </_>
         <_>
-          <internalNodes>0 -1 61 0.0009927875362336636</internalNodes>
-          <leafValues>-0.25920432806015015 0.457439124584198</leafValues>
+          <internalNodes>0 -1 20 -0.004774200730025768</internalNodes>
+          <leafValues>-0.7615283727645874 0.15776720643043518</leafValues>
         </_>
         <_>
-          <internalNodes>0 -1 126 -0.0033888663165271282</internalNodes>
-          <leafValues>0.550805389881134 -0.18839463591575623</leafValues>
+          <internalNodes>0 -1 73 -0.004000854678452015</internalNodes>
+          <leafValues>0.44380369782447815 -0.28813397884368896</leafValues>
         </_>
         <_>
-          <internalNodes>0 -1 16 -0.023638572543859482</internalNodes>
-          <leafValues>0.5292636156082153 -0.21313005685806274</leafValues>
+          <internalNodes>0 -1 26 0.011021500453352928</internalNodes>
+          <leafValues>0.17733606696128845 -0.7075954675674438</leafValues>
         </_>
         <_>
-          <internalNodes>0 -1 109 0.09043827652931213</internalNodes>
-          <leafValues>-0.2382386028766632 0.5295208692550659</leafValues>
+          <internalNodes>0 -1 25 -0.009700510650873184</internalNodes>
+          <leafValues>0.22491800785064697 -0.4684081971645355</leafValues>
         </_>
         <_>
-          <internalNodes>0 -1 31 0.0013739803107455373</internalNodes>
-          <leafValues>-0.23600108921527863 0.4631333351135254</leafValues>
+          <internalNodes>0 -1 11 -0.003420276800170541</internalNodes>
+          <leafValues>0.4464917778968811 -0.2629319727420807</leafValues>
         </_>
         <_>
-          <internalNodes>0 -1 0 -0.0005954422522336245</internalNodes>
-          <leafValues>-0.6920901536941528 0.1619824320077896</leafValues>
+          <internalNodes>0 -1 117 0.16812238097190857</internalNodes>
+          <leafValues>-0.37085026502609253 0.28877973556518555</leafValues>
         </_>
         <_>
-          <internalNodes>0 -1 21 0.011460285633802414</internalNodes>
-          <leafValues>0.14668962359428406 -0.6885461211204529</leafValues>
+          <internalNodes>0 -1 15 0.017077188938856125</internalNodes>
+          <leafValues>-0.20803609490394592 0.5443691611289978</leafValues>
         </_>
         <_>
-          <internalNodes>0 -1 141 0.018001098185777664</internalNodes>
-          <leafValues>-0.412251353263855 0.22010208666324615</leafValues>
+          <internalNodes>0 -1 111 -0.01727975532412529</internalNodes>
+          <leafValues>0.3716895878314972 -0.25078898668289185</leafValues>
         </_>
         <_>
-          <internalNodes>0 -1 84 -0.007324350066483021</internalNodes>
-          <leafValues>0.3887477517127991 -0.25669777393341064</leafValues>
+          <internalNodes>0 -1 113 0.01487010158598423</internalNodes>
+          <leafValues>-0.15954983234405518 0.5493462681770325</leafValues>
         </_>
         <_>
-          <internalNodes>0 -1 1 -0.0009581134072504938</internalNodes>
-          <leafValues>0.44314056634902954 -0.23128671944141388</leafValues>
+          <internalNodes>0 -1 71 -0.005768373608589172</internalNodes>
+          <leafValues>0.530521035194397 -0.17029891908168793</leafValues>
         </_>
         <_>
-          <internalNodes>0 -1 111 -0.012569510377943516</internalNodes>
-          <leafValues>0.5761651396751404 -0.1670951545238495</leafValues>
+          <internalNodes>0 -1 1 -0.0005940322880633175</internalNodes>
+          <leafValues>-0.6513844132423401 0.1529812067747116</leafValues>
+        </_>
+        <_>
+          <internalNodes>0 -1 69 0.004477684386074543</internalNodes>
+          <leafValues>-0.17246031761169434 0.5373604893684387</leafValues>
         </_>
       </weakClassifiers>
     </_>
     <!-- stage 5 -->
     <_>
-      <maxWeakCount>16</maxWeakCount>
-      <stageThreshold>-1.2334610223770142</stageThreshold>
+      <maxWeakCount>18</maxWeakCount>
+      <stageThreshold>-1.4226973056793213</stageThreshold>
       <weakClassifiers>
         <_>
-          <internalNodes>0 -1 22 0.009353607892990112</internalNodes>
-          <leafValues>-0.5100340247154236 0.2560255229473114</leafValues>
+          <internalNodes>0 -1 46 0.054805271327495575</internalNodes>
+          <leafValues>-0.2368229478597641 0.6109912991523743</leafValues>
         </_>
         <_>
-          <internalNodes>0 -1 51 0.03987470641732216</internalNodes>
-          <leafValues>-0.2988578677177429 0.4160914421081543</leafValues>
+          <internalNodes>0 -1 14 -0.0070796567015349865</internalNodes>
+          <leafValues>0.34991034865379333 -0.30963942408561707</leafValues>
         </_>
         <_>
-          <internalNodes>0 -1 132 0.0029158215038478374</internalNodes>
-          <leafValues>-0.29483649134635925 0.3796321153640747</leafValues>
+          <internalNodes>0 -1 52 0.09908343851566315</internalNodes>
+          <leafValues>-0.202103853225708 0.5309039354324341</leafValues>
         </_>
         <_>
-          <internalNodes>0 -1 26 -0.018534399569034576</internalNodes>
-          <leafValues>-0.662512481212616 0.16144417226314545</leafValues>
+          <internalNodes>0 -1 15 0.011385816149413586</internalNodes>
+          <leafValues>-0.2896104156970978 0.41473710536956787</leafValues>
         </_>
         <_>
-          <internalNodes>0 -1 100 0.02203284576535225</internalNodes>
-          <leafValues>-0.2801327705383301 0.38741061091423035</leafValues>
+          <internalNodes>0 -1 21 -0.004369127098470926</internalNodes>
+          <leafValues>-0.7314723134040833 0.1454840898513794</leafValues>
         </_>
         <_>
-          <internalNodes>0 -1 67 0.001630700659006834</internalNodes>
-          <leafValues>-0.25270065665245056 0.48545151948928833</leafValues>
+          <internalNodes>0 -1 56 0.001461828127503395</internalNodes>
+          <leafValues>-0.23115359246730804 0.48672205209732056</leafValues>
         </_>
         <_>
-          <internalNodes>0 -1 16 -0.018850572407245636</internalNodes>
-          <leafValues>0.4352472424507141 -0.2525826394557953</leafValues>
+          <internalNodes>0 -1 133 -0.0018743681721389294</internalNodes>
+          <leafValues>0.30688390135765076 -0.31069058179855347</leafValues>
         </_>
         <_>
-          <internalNodes>0 -1 85 -0.0044086286798119545</internalNodes>
-          <leafValues>-0.5898376107215881 0.17734436690807343</leafValues>
+          <internalNodes>0 -1 105 -0.03506559878587723</internalNodes>
+          <leafValues>0.6449323892593384 -0.1325080692768097</leafValues>
         </_>
         <_>
-          <internalNodes>0 -1 67 -0.0017544000875204802</internalNodes>
-          <leafValues>0.5683038234710693 -0.18461062014102936</leafValues>
+          <internalNodes>0 -1 47 0.017366968095302582</internalNodes>
+          <leafValues>-0.3296249210834503 0.28857481479644775</leafValues>
         </_>
         <_>
-          <internalNodes>0 -1 2 0.0007635049987584352</internalNodes>
-          <leafValues>0.14534300565719604 -0.7531335949897766</leafValues>
+          <internalNodes>0 -1 37 -0.0095906313508749</internalNodes>
+          <leafValues>0.26072657108306885 -0.33735764026641846</leafValues>
         </_>
         <_>
-          <internalNodes>0 -1 61 0.0011454718187451363</internalNodes>
-          <leafValues>-0.2572665512561798 0.4181836247444153</leafValues>
+          <internalNodes>0 -1 59 -0.0011241731699556112</internalNodes>
+          <leafValues>0.40185868740081787 -0.19971756637096405</leafValues>
         </_>
         <_>
-          <internalNodes>0 -1 47 0.028940539807081223</internalNodes>
-          <leafValues>-0.2604716420173645 0.3653874397277832</leafValues>
+          <internalNodes>0 -1 64 0.0012379250256344676</internalNodes>
+          <leafValues>0.1285485476255417 -0.6520230770111084</leafValues>
         </_>
         <_>
-          <internalNodes>0 -1 108 -0.02549484185874462</internalNodes>
-          <leafValues>0.5190857648849487 -0.18216076493263245</leafValues>
+          <internalNodes>0 -1 8 0.0022739465348422527</internalNodes>
+          <leafValues>-0.20231401920318604 0.446834921836853</leafValues>
         </_>
         <_>
-          <internalNodes>0 -1 13 0.0076773702166974545</internalNodes>
-          <leafValues>-0.27501288056373596 0.3179722726345062</leafValues>
+          <internalNodes>0 -1 56 -0.0018035158282145858</internalNodes>
+          <leafValues>0.7972509264945984 -0.09633462876081467</leafValues>
         </_>
         <_>
-          <internalNodes>0 -1 139 -0.022853150963783264</internalNodes>
-          <leafValues>0.505399227142334 -0.2190895825624466</leafValues>
+          <internalNodes>0 -1 98 -0.004957521799951792</internalNodes>
+          <leafValues>0.4830208718776703 -0.16251938045024872</leafValues>
         </_>
         <_>
-          <internalNodes>0 -1 88 -0.002376351272687316</internalNodes>
-          <leafValues>0.321887344121933 -0.27454569935798645</leafValues>
+          <internalNodes>0 -1 138 -0.006251825951039791</internalNodes>
+          <leafValues>0.31659987568855286 -0.26541221141815186</leafValues>
+        </_>
+        <_>
+          <internalNodes>0 -1 12 0.0013752648374065757</internalNodes>
+          <leafValues>0.13224610686302185 -0.6818819642066956</leafValues>
+        </_>
+        <_>
+          <internalNodes>0 -1 3 -1.3296778888616245e-05</internalNodes>
+          <leafValues>0.1605125069618225 -0.46284031867980957</leafValues>
         </_>
       </weakClassifiers>
     </_>
     <!-- stage 6 -->
     <_>
-      <maxWeakCount>17</maxWeakCount>
-      <stageThreshold>-1.0352587699890137</stageThreshold>
+      <maxWeakCount>18</maxWeakCount>
+      <stageThreshold>-1.492712140083313</stageThreshold>
       <weakClassifiers>
         <_>
-          <internalNodes>0 -1 39 0.016719505190849304</internalNodes>
-          <leafValues>-0.23445956408977509 0.47489768266677856</leafValues>
+          <internalNodes>0 -1 40 0.010287348181009293</internalNodes>
+          <leafValues>-0.3111867606639862 0.35334673523902893</leafValues>
         </_>
         <_>
-          <internalNodes>0 -1 20 -0.004731957800686359</internalNodes>
-          <leafValues>0.1915619820356369 -0.54183429479599</leafValues>
+          <internalNodes>0 -1 81 -0.013575535267591476</internalNodes>
+          <leafValues>0.39614570140838623 -0.27230915427207947</leafValues>
         </_>
         <_>
-          <internalNodes>0 -1 38 -0.025514859706163406</internalNodes>
-          <leafValues>0.30261746048927307 -0.3406221270561218</leafValues>
+          <internalNodes>0 -1 97 -0.007990318350493908</internalNodes>
+          <leafValues>0.25831809639930725 -0.43171241879463196</leafValues>
         </_>
         <_>
-          <internalNodes>0 -1 3 -0.0017496729269623756</internalNodes>
-          <leafValues>0.5473921895027161 -0.19190827012062073</leafValues>
+          <internalNodes>0 -1 130 0.005417543929070234</internalNodes>
+          <leafValues>-0.2307320237159729 0.47002971172332764</leafValues>
         </_>
         <_>
-          <internalNodes>0 -1 122 0.000954321410972625</internalNodes>
-          <leafValues>0.1629886031150818 -0.7072005867958069</leafValues>
+          <internalNodes>0 -1 57 0.001066634664312005</internalNodes>
+          <leafValues>-0.18351757526397705 0.5109289288520813</leafValues>
         </_>
         <_>
-          <internalNodes>0 -1 54 0.08717352151870728</internalNodes>
-          <leafValues>-0.2164607048034668 0.4833381474018097</leafValues>
+          <internalNodes>0 -1 72 -0.0014894759515300393</internalNodes>
+          <leafValues>-0.6899579763412476 0.15335458517074585</leafValues>
         </_>
         <_>
-          <internalNodes>0 -1 10 -0.004165911115705967</internalNodes>
-          <leafValues>0.47850868105888367 -0.217093363404274</leafValues>
+          <internalNodes>0 -1 72 0.0010219368850812316</internalNodes>
+          <leafValues>0.15491244196891785 -0.5545527338981628</leafValues>
         </_>
         <_>
-          <internalNodes>0 -1 13 0.010937497019767761</internalNodes>
-          <leafValues>-0.26696211099624634 0.3433855473995209</leafValues>
+          <internalNodes>0 -1 57 -0.001059161964803934</internalNodes>
+          <leafValues>0.5834586024284363 -0.16432024538516998</leafValues>
         </_>
         <_>
-          <internalNodes>0 -1 114 -0.056909773498773575</internalNodes>
-          <leafValues>0.6336888670921326 -0.14162777364253998</leafValues>
+          <internalNodes>0 -1 116 0.39091986417770386</internalNodes>
+          <leafValues>-0.2005542367696762 0.4224036633968353</leafValues>
         </_>
         <_>
-          <internalNodes>0 -1 123 -0.0007781727472320199</internalNodes>
-          <leafValues>-0.5880382657051086 0.17536620795726776</leafValues>
+          <internalNodes>0 -1 36 -0.006461806129664183</internalNodes>
+          <leafValues>-0.7221271991729736 0.14694640040397644</leafValues>
         </_>
         <_>
-          <internalNodes>0 -1 129 0.006959180347621441</internalNodes>
-          <leafValues>-0.2829681932926178 0.3329949676990509</leafValues>
+          <internalNodes>0 -1 76 0.005179009400308132</internalNodes>
+          <leafValues>-0.23354054987430573 0.43846654891967773</leafValues>
         </_>
         <_>
-          <internalNodes>0 -1 62 0.0007409052923321724</internalNodes>
-          <leafValues>-0.2045625001192093 0.43099555373191833</leafValues>
+          <internalNodes>0 -1 99 -0.0055233328603208065</internalNodes>
+          <leafValues>0.4761731028556824 -0.18646185100078583</leafValues>
         </_>
         <_>
-          <internalNodes>0 -1 111 -0.009321094490587711</internalNodes>
-          <leafValues>0.4495698809623718 -0.20093804597854614</leafValues>
+          <internalNodes>0 -1 109 -0.027768371626734734</internalNodes>
+          <leafValues>0.4744523763656616 -0.18046236038208008</leafValues>
         </_>
         <_>
-          <internalNodes>0 -1 9 0.0008497037342749536</internalNodes>
-          <leafValues>0.1623845249414444 -0.5794302225112915</leafValues>
+          <internalNodes>0 -1 45 -0.19593815505504608</internalNodes>
+          <leafValues>0.530704140663147 -0.14689281582832336</leafValues>
         </_>
         <_>
-          <internalNodes>0 -1 102 -0.007323532830923796</internalNodes>
-          <leafValues>0.5775957703590393 -0.16107763350009918</leafValues>
+          <internalNodes>0 -1 102 0.06785862892866135</internalNodes>
+          <leafValues>-0.18697626888751984 0.4666864573955536</leafValues>
         </_>
         <_>
-          <internalNodes>0 -1 75 -0.005048913881182671</internalNodes>
-          <leafValues>0.4589439928531647 -0.1876961886882782</leafValues>
+          <internalNodes>0 -1 135 -0.012701771222054958</internalNodes>
+          <leafValues>0.24519622325897217 -0.3176572024822235</leafValues>
         </_>
         <_>
-          <internalNodes>0 -1 74 -0.0026544341817498207</internalNodes>
-          <leafValues>0.3782244622707367 -0.23089034855365753</leafValues>
+          <internalNodes>0 -1 62 0.003109165234491229</internalNodes>
+          <leafValues>-0.14999473094940186 0.48505571484565735</leafValues>
+        </_>
+        <_>
+          <internalNodes>0 -1 62 -0.0027475887909531593</internalNodes>
+          <leafValues>0.617625892162323 -0.13308964669704437</leafValues>
         </_>
       </weakClassifiers>
     </_>
     <!-- stage 7 -->
     <_>
-      <maxWeakCount>19</maxWeakCount>
-      <stageThreshold>-1.3967130184173584</stageThreshold>
+      <maxWeakCount>17</maxWeakCount>
+      <stageThreshold>-1.223671317100525</stageThreshold>
       <weakClassifiers>
         <_>
-          <internalNodes>0 -1 56 0.06755094230175018</internalNodes>
-          <leafValues>-0.22873732447624207 0.6266036629676819</leafValues>
+          <internalNodes>0 -1 29 -0.013913825154304504</internalNodes>
+          <leafValues>0.24061612784862518 -0.4274027645587921</leafValues>
         </_>
         <_>
-          <internalNodes>0 -1 134 -0.004309374839067459</internalNodes>
-          <leafValues>0.4314623475074768 -0.20912334322929382</leafValues>
+          <internalNodes>0 -1 77 -0.002507474273443222</internalNodes>
+          <leafValues>0.34274786710739136 -0.29884982109069824</leafValues>
         </_>
         <_>
-          <internalNodes>0 -1 52 0.019791703671216965</internalNodes>
-          <leafValues>-0.30567097663879395 0.3254672586917877</leafValues>
+          <internalNodes>0 -1 78 0.0032778847962617874</internalNodes>
+          <leafValues>0.16690689325332642 -0.6193736791610718</leafValues>
         </_>
         <_>
-          <internalNodes>0 -1 61 0.0009212630102410913</internalNodes>
-          <leafValues>-0.25062844157218933 0.36923402547836304</leafValues>
+          <internalNodes>0 -1 10 0.000875221798196435</internalNodes>
+          <leafValues>0.1352689117193222 -0.6270961165428162</leafValues>
         </_>
         <_>
-          <internalNodes>0 -1 34 0.003974830731749535</internalNodes>
-          <leafValues>-0.4217594563961029 0.22770312428474426</leafValues>
+          <internalNodes>0 -1 106 0.08909080922603607</internalNodes>
+          <leafValues>-0.24076485633850098 0.39083945751190186</leafValues>
         </_>
         <_>
-          <internalNodes>0 -1 112 0.007685089483857155</internalNodes>
-          <leafValues>-0.19669881463050842 0.48748132586479187</leafValues>
+          <internalNodes>0 -1 134 0.004249692894518375</internalNodes>
+          <leafValues>-0.19771605730056763 0.46397045254707336</leafValues>
         </_>
         <_>
-          <internalNodes>0 -1 11 0.0012298894580453634</internalNodes>
-          <leafValues>-0.411400705575943 0.2487809807062149</leafValues>
+          <internalNodes>0 -1 10 -0.0009320384124293923</internalNodes>
+          <leafValues>-0.5234137177467346 0.185265451669693</leafValues>
         </_>
         <_>
-          <internalNodes>0 -1 86 0.003796151839196682</internalNodes>
-          <leafValues>0.14295291900634766 -0.6437712907791138</leafValues>
+          <internalNodes>0 -1 124 -0.0011042871046811342</internalNodes>
+          <leafValues>0.40357378125190735 -0.2229565680027008</leafValues>
         </_>
         <_>
-          <internalNodes>0 -1 93 0.02799093723297119</internalNodes>
-          <leafValues>-0.25500816106796265 0.4172598421573639</leafValues>
+          <internalNodes>0 -1 13 0.0007302905432879925</internalNodes>
+          <leafValues>-0.4417664110660553 0.1976311206817627</leafValues>
         </_>
         <_>
-          <internalNodes>0 -1 133 -0.0028950029518455267</internalNodes>
-          <leafValues>-0.7338048815727234 0.12960371375083923</leafValues>
+          <internalNodes>0 -1 56 0.001035901135765016</internalNodes>
+          <leafValues>-0.22655893862247467 0.36513620615005493</leafValues>
         </_>
         <_>
-          <internalNodes>0 -1 65 -0.0012197012547403574</internalNodes>
-          <leafValues>0.40702036023139954 -0.20550337433815002</leafValues>
+          <internalNodes>0 -1 132 0.0030552675016224384</internalNodes>
+          <leafValues>0.1285407394170761 -0.6920172572135925</leafValues>
         </_>
         <_>
-          <internalNodes>0 -1 14 -0.005124804563820362</internalNodes>
-          <leafValues>-0.6972599625587463 0.12464925646781921</leafValues>
+          <internalNodes>0 -1 68 -0.00409084465354681</internalNodes>
+          <leafValues>0.4863482117652893 -0.1723872572183609</leafValues>
         </_>
         <_>
-          <internalNodes>0 -1 101 -0.006071160547435284</internalNodes>
-          <leafValues>0.19115589559078217 -0.38535740971565247</leafValues>
+          <internalNodes>0 -1 22 0.024320155382156372</internalNodes>
+          <leafValues>-0.1863267570734024 0.4137331247329712</leafValues>
         </_>
         <_>
-          <internalNodes>0 -1 106 0.06764216721057892</internalNodes>
-          <leafValues>-0.20934857428073883 0.44253140687942505</leafValues>
+          <internalNodes>0 -1 48 0.08485627174377441</internalNodes>
+          <leafValues>-0.28492119908332825 0.3310633599758148</leafValues>
         </_>
         <_>
-          <internalNodes>0 -1 67 0.0023236717097461224</internalNodes>
-          <leafValues>-0.18286247551441193 0.49433425068855286</leafValues>
+          <internalNodes>0 -1 79 -0.004397828131914139</internalNodes>
+          <leafValues>0.34403151273727417 -0.20473885536193848</leafValues>
         </_>
         <_>
-          <internalNodes>0 -1 83 -0.007695806212723255</internalNodes>
-          <leafValues>0.4581330418586731 -0.192632794380188</leafValues>
+          <internalNodes>0 -1 85 -0.005001239478588104</internalNodes>
+          <leafValues>0.3519166111946106 -0.2332879900932312</leafValues>
         </_>
         <_>
-          <internalNodes>0 -1 137 0.0032342751510441303</internalNodes>
-          <leafValues>-0.2598485052585602 0.3346284329891205</leafValues>
-        </_>
-        <_>
-          <internalNodes>0 -1 122 -0.000924146210309118</internalNodes>
-          <leafValues>-0.5913055539131165 0.12907403707504272</leafValues>
-        </_>
-        <_>
-          <internalNodes>0 -1 60 0.0005418248474597931</internalNodes>
-          <leafValues>-0.17565762996673584 0.4820517301559448</leafValues>
+          <internalNodes>0 -1 86 -0.003642275230959058</internalNodes>
+          <leafValues>0.25503775477409363 -0.31374305486679077</leafValues>
         </_>
       </weakClassifiers>
     </_>
     <!-- stage 8 -->
     <_>
-      <maxWeakCount>18</maxWeakCount>
-      <stageThreshold>-1.2391403913497925</stageThreshold>
+      <maxWeakCount>19</maxWeakCount>
+      <stageThreshold>-1.2027889490127563</stageThreshold>
       <weakClassifiers>
         <_>
-          <internalNodes>0 -1 56 0.026813354343175888</internalNodes>
-          <leafValues>-0.3906864821910858 0.2835598886013031</leafValues>
+          <internalNodes>0 -1 56 0.00040199217619374394</internalNodes>
+          <leafValues>-0.34803080558776855 0.3650204837322235</leafValues>
         </_>
         <_>
-          <internalNodes>0 -1 69 0.0010474369628354907</internalNodes>
-          <leafValues>0.14217868447303772 -0.7066583633422852</leafValues>
+          <internalNodes>0 -1 91 0.0007801696774549782</internalNodes>
+          <leafValues>-0.24500028789043427 0.5185009241104126</leafValues>
         </_>
         <_>
-          <internalNodes>0 -1 97 0.0008567463373765349</internalNodes>
-          <leafValues>-0.24530228972434998 0.430222749710083</leafValues>
+          <internalNodes>0 -1 25 -0.012893023900687695</internalNodes>
+          <leafValues>0.30614712834358215 -0.39313432574272156</leafValues>
         </_>
         <_>
-          <internalNodes>0 -1 61 0.0012871881481260061</internalNodes>
-          <leafValues>-0.22986024618148804 0.4816194772720337</leafValues>
+          <internalNodes>0 -1 73 -0.005216375924646854</internalNodes>
+          <leafValues>0.5246250629425049 -0.22975099086761475</leafValues>
         </_>
         <_>
-          <internalNodes>0 -1 109 0.052974723279476166</internalNodes>
-          <leafValues>-0.29245543479919434 0.33872342109680176</leafValues>
+          <internalNodes>0 -1 63 -0.0007971855811774731</internalNodes>
+          <leafValues>-0.6647785305976868 0.1876230090856552</leafValues>
         </_>
         <_>
-          <internalNodes>0 -1 13 0.007288184016942978</internalNodes>
-          <leafValues>-0.36434563994407654 0.27651089429855347</leafValues>
+          <internalNodes>0 -1 38 0.0020254086703062057</internalNodes>
+          <leafValues>-0.518750786781311 0.1715575009584427</leafValues>
         </_>
         <_>
-          <internalNodes>0 -1 66 0.0011579575948417187</internalNodes>
-          <leafValues>-0.19984851777553558 0.5165613889694214</leafValues>
+          <internalNodes>0 -1 75 0.003388540120795369</internalNodes>
+          <leafValues>-0.21014326810836792 0.47837162017822266</leafValues>
         </_>
         <_>
-          <internalNodes>0 -1 80 -0.004167103208601475</internalNodes>
-          <leafValues>0.43215927481651306 -0.1910175383090973</leafValues>
+          <internalNodes>0 -1 56 -0.0013142565730959177</internalNodes>
+          <leafValues>0.7246323823928833 -0.12476569414138794</leafValues>
         </_>
         <_>
-          <internalNodes>0 -1 30 0.0006350230542011559</internalNodes>
-          <leafValues>-0.4092161953449249 0.23440715670585632</leafValues>
+          <internalNodes>0 -1 120 0.0006873654783703387</internalNodes>
+          <leafValues>0.1919400990009308 -0.5231619477272034</leafValues>
         </_>
         <_>
-          <internalNodes>0 -1 5 -0.0008465430582873523</internalNodes>
-          <leafValues>-0.6675271987915039 0.12644898891448975</leafValues>
+          <internalNodes>0 -1 84 0.002980802208185196</internalNodes>
+          <leafValues>-0.3101690709590912 0.3127029538154602</leafValues>
         </_>
         <_>
-          <internalNodes>0 -1 77 -0.005492369644343853</internalNodes>
-          <leafValues>0.45981326699256897 -0.1953238695859909</leafValues>
+          <internalNodes>0 -1 15 0.01720796898007393</internalNodes>
+          <leafValues>-0.23616255819797516 0.45307818055152893</leafValues>
         </_>
         <_>
-          <internalNodes>0 -1 127 -0.0013264057924970984</internalNodes>
-          <leafValues>-0.5928303003311157 0.1472596675157547</leafValues>
+          <internalNodes>0 -1 53 -0.09931743144989014</internalNodes>
+          <leafValues>0.3261615037918091 -0.26818302273750305</leafValues>
         </_>
         <_>
-          <internalNodes>0 -1 4 0.0010981271043419838</internalNodes>
-          <leafValues>-0.21770143508911133 0.42957615852355957</leafValues>
+          <internalNodes>0 -1 123 -0.0035580003168433905</internalNodes>
+          <leafValues>0.47854721546173096 -0.18255996704101562</leafValues>
         </_>
         <_>
-          <internalNodes>0 -1 91 -0.016477156430482864</internalNodes>
-          <leafValues>0.6088594198226929 -0.1657460480928421</leafValues>
+          <internalNodes>0 -1 24 0.0026723877526819706</internalNodes>
+          <leafValues>0.13971616327762604 -0.6494580507278442</leafValues>
         </_>
         <_>
-          <internalNodes>0 -1 115 -0.1663985252380371</internalNodes>
-          <leafValues>0.558354914188385 -0.16495728492736816</leafValues>
+          <internalNodes>0 -1 7 -0.0011262180050835013</internalNodes>
+          <leafValues>0.34176406264305115 -0.25900861620903015</leafValues>
         </_>
         <_>
-          <internalNodes>0 -1 58 -0.10673458129167557</internalNodes>
-          <leafValues>0.33901315927505493 -0.26687872409820557</leafValues>
+          <internalNodes>0 -1 61 -0.0008892922196537256</internalNodes>
+          <leafValues>-0.733927845954895 0.13757318258285522</leafValues>
         </_>
         <_>
-          <internalNodes>0 -1 61 -0.001510396134108305</internalNodes>
-          <leafValues>0.8452552556991577 -0.10250572860240936</leafValues>
+          <internalNodes>0 -1 61 0.0006523854681290686</internalNodes>
+          <leafValues>0.1266583502292633 -0.680926501750946</leafValues>
         </_>
         <_>
-          <internalNodes>0 -1 99 0.002985280705615878</internalNodes>
-          <leafValues>-0.16150754690170288 0.48422321677207947</leafValues>
+          <internalNodes>0 -1 31 -0.010331375524401665</internalNodes>
+          <leafValues>0.5290616750717163 -0.20703887939453125</leafValues>
+        </_>
+        <_>
+          <internalNodes>0 -1 103 0.00040547188837081194</internalNodes>
+          <leafValues>-0.2782144248485565 0.29886743426322937</leafValues>
         </_>
       </weakClassifiers>
     </_>
     <!-- stage 9 -->
     <_>
-      <maxWeakCount>16</maxWeakCount>
-      <stageThreshold>-1.016128420829773</stageThreshold>
+      <maxWeakCount>15</maxWeakCount>
+      <stageThreshold>-0.9768396019935608</stageThreshold>
       <weakClassifiers>
         <_>
-          <internalNodes>0 -1 10 -0.0028619710355997086</internalNodes>
-          <leafValues>0.43531525135040283 -0.29733583331108093</leafValues>
+          <internalNodes>0 -1 50 0.039509862661361694</internalNodes>
+          <leafValues>-0.33750516176223755 0.3986298739910126</leafValues>
         </_>
         <_>
-          <internalNodes>0 -1 135 -0.019011709839105606</internalNodes>
-          <leafValues>0.36983200907707214 -0.309073805809021</leafValues>
+          <internalNodes>0 -1 94 0.001837495481595397</internalNodes>
+          <leafValues>-0.2325848788022995 0.47778698801994324</leafValues>
         </_>
         <_>
-          <internalNodes>0 -1 14 0.0032881293445825577</internalNodes>
-          <leafValues>0.19236353039741516 -0.5863898992538452</leafValues>
+          <internalNodes>0 -1 97 -0.012951085343956947</internalNodes>
+          <leafValues>0.28748783469200134 -0.3304186165332794</leafValues>
         </_>
         <_>
-          <internalNodes>0 -1 37 -0.0025231516920030117</internalNodes>
-          <leafValues>0.5072779059410095 -0.21747004985809326</leafValues>
+          <internalNodes>0 -1 51 0.1241181269288063</internalNodes>
+          <leafValues>-0.17455574870109558 0.5850715041160583</leafValues>
         </_>
         <_>
-          <internalNodes>0 -1 128 0.002931654918938875</internalNodes>
-          <leafValues>-0.18085235357284546 0.49550533294677734</leafValues>
+          <internalNodes>0 -1 2 -0.0011270921677350998</internalNodes>
+          <leafValues>0.46718329191207886 -0.22277574241161346</leafValues>
         </_>
         <_>
-          <internalNodes>0 -1 73 0.0038160309195518494</internalNodes>
-          <leafValues>-0.19569973647594452 0.5093631148338318</leafValues>
+          <internalNodes>0 -1 57 0.0009259064099751413</internalNodes>
+          <leafValues>-0.23621095716953278 0.5301185250282288</leafValues>
         </_>
         <_>
-          <internalNodes>0 -1 67 -0.003222465980798006</internalNodes>
-          <leafValues>0.8196389079093933 -0.11680350452661514</leafValues>
+          <internalNodes>0 -1 35 -0.001028571743518114</internalNodes>
+          <leafValues>0.6643044948577881 -0.15367622673511505</leafValues>
         </_>
         <_>
-          <internalNodes>0 -1 41 0.010285429656505585</internalNodes>
-          <leafValues>-0.26147326827049255 0.3573654890060425</leafValues>
+          <internalNodes>0 -1 104 -0.025080157443881035</internalNodes>
+          <leafValues>0.7936820983886719 -0.10250535607337952</leafValues>
         </_>
         <_>
-          <internalNodes>0 -1 98 0.005156279541552067</internalNodes>
-          <leafValues>-0.169695183634758 0.573494017124176</leafValues>
+          <internalNodes>0 -1 121 0.0006784802535548806</internalNodes>
+          <leafValues>0.17448195815086365 -0.5746344923973083</leafValues>
         </_>
         <_>
-          <internalNodes>0 -1 68 -0.0008732631104066968</internalNodes>
-          <leafValues>0.48932892084121704 -0.1925307959318161</leafValues>
+          <internalNodes>0 -1 121 -0.0010927285766229033</internalNodes>
+          <leafValues>-0.7481375932693481 0.12731271982192993</leafValues>
         </_>
         <_>
-          <internalNodes>0 -1 90 -0.006149411667138338</internalNodes>
-          <leafValues>0.4117048680782318 -0.22154659032821655</leafValues>
+          <internalNodes>0 -1 83 -0.012562337331473827</internalNodes>
+          <leafValues>0.28040608763694763 -0.37215718626976013</leafValues>
         </_>
         <_>
-          <internalNodes>0 -1 7 -0.0021591726690530777</internalNodes>
-          <leafValues>0.48766210675239563 -0.2006409764289856</leafValues>
+          <internalNodes>0 -1 11 -0.0012287587160244584</internalNodes>
+          <leafValues>0.25951749086380005 -0.3381280303001404</leafValues>
         </_>
         <_>
-          <internalNodes>0 -1 87 -0.0029018581844866276</internalNodes>
-          <leafValues>-0.5210295915603638 0.19234846532344818</leafValues>
+          <internalNodes>0 -1 96 0.02915668487548828</internalNodes>
+          <leafValues>-0.21710625290870667 0.46197760105133057</leafValues>
         </_>
         <_>
-          <internalNodes>0 -1 138 0.004625908099114895</internalNodes>
-          <leafValues>-0.30500876903533936 0.30616235733032227</leafValues>
+          <internalNodes>0 -1 93 0.0048260679468512535</internalNodes>
+          <leafValues>-0.15050972998142242 0.5557888746261597</leafValues>
         </_>
         <_>
-          <internalNodes>0 -1 27 -0.06851756572723389</internalNodes>
-          <leafValues>-0.8021458387374878 0.12106103450059891</leafValues>
-        </_>
-        <_>
-          <internalNodes>0 -1 119 -0.0002888804883696139</internalNodes>
-          <leafValues>-0.6490604281425476 0.13844028115272522</leafValues>
+          <internalNodes>0 -1 112 -0.009327113628387451</internalNodes>
+          <leafValues>0.4583451747894287 -0.20382355153560638</leafValues>
         </_>
       </weakClassifiers>
     </_>
     <!-- stage 10 -->
     <_>
-      <maxWeakCount>15</maxWeakCount>
-      <stageThreshold>-1.1923161745071411</stageThreshold>
+      <maxWeakCount>17</maxWeakCount>
+      <stageThreshold>-1.396530032157898</stageThreshold>
       <weakClassifiers>
         <_>
-          <internalNodes>0 -1 12 -0.0036727995611727238</internalNodes>
-          <leafValues>0.34862521290779114 -0.46393606066703796</leafValues>
+          <internalNodes>0 -1 41 0.027499794960021973</internalNodes>
+          <leafValues>-0.198293998837471 0.6419405341148376</leafValues>
         </_>
         <_>
-          <internalNodes>0 -1 49 0.03991221636533737</internalNodes>
-          <leafValues>-0.3225521445274353 0.5238991379737854</leafValues>
+          <internalNodes>0 -1 115 -0.08134862780570984</internalNodes>
+          <leafValues>0.8681921362876892 -0.1181122362613678</leafValues>
         </_>
         <_>
-          <internalNodes>0 -1 33 -0.015464214608073235</internalNodes>
-          <leafValues>0.5167157053947449 -0.26206496357917786</leafValues>
+          <internalNodes>0 -1 4 -0.0013187187723815441</internalNodes>
+          <leafValues>0.5888574123382568 -0.17842982709407806</leafValues>
         </_>
         <_>
-          <internalNodes>0 -1 59 0.1536138355731964</internalNodes>
-          <leafValues>-0.28393104672431946 0.5613898634910583</leafValues>
+          <internalNodes>0 -1 44 0.024982541799545288</internalNodes>
+          <leafValues>-0.3149939179420471 0.3901950716972351</leafValues>
         </_>
         <_>
-          <internalNodes>0 -1 140 0.038091905415058136</internalNodes>
-          <leafValues>0.17010702192783356 -0.7845439910888672</leafValues>
+          <internalNodes>0 -1 14 -0.00807205867022276</internalNodes>
+          <leafValues>0.38726896047592163 -0.32161781191825867</leafValues>
         </_>
         <_>
-          <internalNodes>0 -1 71 -0.002953820861876011</internalNodes>
-          <leafValues>0.5832821130752563 -0.23542623221874237</leafValues>
+          <internalNodes>0 -1 9 0.000788651523180306</internalNodes>
+          <leafValues>-0.32351648807525635 0.35840755701065063</leafValues>
         </_>
         <_>
-          <internalNodes>0 -1 139 -0.010199960321187973</internalNodes>
-          <leafValues>0.41309139132499695 -0.297450453042984</leafValues>
+          <internalNodes>0 -1 42 0.01731027662754059</internalNodes>
+          <leafValues>-0.1736995130777359 0.702354371547699</leafValues>
         </_>
         <_>
-          <internalNodes>0 -1 82 0.009030227549374104</internalNodes>
-          <leafValues>-0.20714351534843445 0.6676498055458069</leafValues>
+          <internalNodes>0 -1 80 -0.006108895875513554</internalNodes>
+          <leafValues>-0.6985138058662415 0.18710745871067047</leafValues>
         </_>
         <_>
-          <internalNodes>0 -1 89 0.008090293034911156</internalNodes>
-          <leafValues>0.16001790761947632 -0.7901455163955688</leafValues>
+          <internalNodes>0 -1 16 -0.003601709147915244</internalNodes>
+          <leafValues>0.4850873649120331 -0.22283615171909332</leafValues>
         </_>
         <_>
-          <internalNodes>0 -1 92 0.012683264911174774</internalNodes>
-          <leafValues>-0.24191467463970184 0.4659547507762909</leafValues>
+          <internalNodes>0 -1 139 -0.031722478568553925</internalNodes>
+          <leafValues>0.31938692927360535 -0.3527289628982544</leafValues>
         </_>
         <_>
-          <internalNodes>0 -1 29 0.000331893446855247</internalNodes>
-          <leafValues>-0.3816348612308502 0.3065161108970642</leafValues>
+          <internalNodes>0 -1 127 0.0051876334473490715</internalNodes>
+          <leafValues>-0.22066012024879456 0.5300114154815674</leafValues>
         </_>
         <_>
-          <internalNodes>0 -1 64 -0.00102324690669775</internalNodes>
-          <leafValues>0.8047444224357605 -0.15943515300750732</leafValues>
+          <internalNodes>0 -1 66 -0.0010911212302744389</internalNodes>
+          <leafValues>0.4507696330547333 -0.2296367883682251</leafValues>
         </_>
         <_>
-          <internalNodes>0 -1 6 -0.0014612339437007904</internalNodes>
-          <leafValues>0.46928098797798157 -0.21534526348114014</leafValues>
+          <internalNodes>0 -1 60 0.0027214675210416317</internalNodes>
+          <leafValues>-0.14467526972293854 0.6885549426078796</leafValues>
         </_>
         <_>
-          <internalNodes>0 -1 142 0.039398759603500366</internalNodes>
-          <leafValues>-0.3087557554244995 0.3739987909793854</leafValues>
+          <internalNodes>0 -1 34 0.04708235338330269</internalNodes>
+          <leafValues>0.1444692760705948 -0.6629317998886108</leafValues>
         </_>
         <_>
-          <internalNodes>0 -1 94 -0.0016995039768517017</internalNodes>
-          <leafValues>0.7933967709541321 -0.14892823994159698</leafValues>
+          <internalNodes>0 -1 34 -0.060491472482681274</internalNodes>
+          <leafValues>-0.7027285099029541 0.12988100945949554</leafValues>
+        </_>
+        <_>
+          <internalNodes>0 -1 119 -0.00046145491069182754</internalNodes>
+          <leafValues>0.45692601799964905 -0.2686895430088043</leafValues>
+        </_>
+        <_>
+          <internalNodes>0 -1 95 -0.005734322592616081</internalNodes>
+          <leafValues>0.4627019464969635 -0.1825789213180542</leafValues>
         </_>
       </weakClassifiers>
     </_>
     <!-- stage 11 -->
     <_>
-      <maxWeakCount>15</maxWeakCount>
-      <stageThreshold>-1.2085050344467163</stageThreshold>
+      <maxWeakCount>17</maxWeakCount>
+      <stageThreshold>-1.1047139167785645</stageThreshold>
       <weakClassifiers>
         <_>
-          <internalNodes>0 -1 110 0.1362827718257904</internalNodes>
-          <leafValues>-0.24997280538082123 0.4411609172821045</leafValues>
+          <internalNodes>0 -1 43 0.005208699032664299</internalNodes>
+          <leafValues>-0.5045504570007324 0.30066829919815063</leafValues>
         </_>
         <_>
-          <internalNodes>0 -1 46 0.0653131753206253</internalNodes>
-          <leafValues>-0.26835933327674866 0.47763609886169434</leafValues>
+          <internalNodes>0 -1 56 0.0007889567641541362</internalNodes>
+          <leafValues>-0.3095129132270813 0.4646889269351959</leafValues>
         </_>
         <_>
-          <internalNodes>0 -1 8 0.0009501625318080187</internalNodes>
-          <leafValues>-0.3272843062877655 0.39360255002975464</leafValues>
+          <internalNodes>0 -1 13 0.002066534012556076</internalNodes>
+          <leafValues>-0.4201553761959076 0.3653731048107147</leafValues>
         </_>
         <_>
-          <internalNodes>0 -1 121 0.0016017784364521503</internalNodes>
-          <leafValues>0.14770916104316711 -0.8139340877532959</leafValues>
+          <internalNodes>0 -1 90 -0.0015420224517583847</internalNodes>
+          <leafValues>0.6721078157424927 -0.2127811759710312</leafValues>
         </_>
         <_>
-          <internalNodes>0 -1 80 -0.0034181552473455667</internalNodes>
-          <leafValues>0.4291367828845978 -0.3097657859325409</leafValues>
+          <internalNodes>0 -1 122 -0.0020130074117332697</internalNodes>
+          <leafValues>0.621536374092102 -0.2091188281774521</leafValues>
         </_>
         <_>
-          <internalNodes>0 -1 143 0.043180935084819794</internalNodes>
-          <leafValues>0.17975132167339325 -0.6449184417724609</leafValues>
+          <internalNodes>0 -1 28 -0.00844060443341732</internalNodes>
+          <leafValues>0.6980590224266052 -0.15313439071178436</leafValues>
         </_>
         <_>
-          <internalNodes>0 -1 24 -0.00011903730046469718</internalNodes>
-          <leafValues>0.3604947030544281 -0.3031887114048004</leafValues>
+          <internalNodes>0 -1 33 -0.00806731078773737</internalNodes>
+          <leafValues>0.35730236768722534 -0.4099041223526001</leafValues>
         </_>
         <_>
-          <internalNodes>0 -1 136 0.028151821345090866</internalNodes>
-          <leafValues>-0.16566626727581024 0.6055063009262085</leafValues>
+          <internalNodes>0 -1 128 -0.004075454548001289</internalNodes>
+          <leafValues>-0.694365918636322 0.2232188582420349</leafValues>
         </_>
         <_>
-          <internalNodes>0 -1 40 0.020732779055833817</internalNodes>
-          <leafValues>-0.3460700213909149 0.36356842517852783</leafValues>
+          <internalNodes>0 -1 60 0.0019360021688044071</internalNodes>
+          <leafValues>-0.21323364973068237 0.7296673655509949</leafValues>
         </_>
         <_>
-          <internalNodes>0 -1 71 -0.0022940547205507755</internalNodes>
-          <leafValues>0.531363844871521 -0.19737716019153595</leafValues>
+          <internalNodes>0 -1 65 0.0017142475116997957</internalNodes>
+          <leafValues>-0.18416965007781982 0.624049186706543</leafValues>
         </_>
         <_>
-          <internalNodes>0 -1 104 -0.004712267778813839</internalNodes>
-          <leafValues>0.5694860219955444 -0.18381911516189575</leafValues>
+          <internalNodes>0 -1 32 -0.0529564693570137</internalNodes>
+          <leafValues>-0.7289634943008423 0.19352823495864868</leafValues>
         </_>
         <_>
-          <internalNodes>0 -1 50 0.11740073561668396</internalNodes>
-          <leafValues>-0.14890168607234955 0.6284425854682922</leafValues>
+          <internalNodes>0 -1 101 0.00580020435154438</internalNodes>
+          <leafValues>-0.21301941573619843 0.5782142877578735</leafValues>
         </_>
         <_>
-          <internalNodes>0 -1 48 0.023723814636468887</internalNodes>
-          <leafValues>0.20987644791603088 -0.6565264463424683</leafValues>
+          <internalNodes>0 -1 110 -0.01134396530687809</internalNodes>
+          <leafValues>0.6524521112442017 -0.1648942530155182</leafValues>
         </_>
         <_>
-          <internalNodes>0 -1 116 0.0063982815481722355</internalNodes>
-          <leafValues>-0.2391594648361206 0.526914656162262</leafValues>
+          <internalNodes>0 -1 136 0.0014950450276955962</internalNodes>
+          <leafValues>-0.19117958843708038 0.5464993715286255</leafValues>
         </_>
         <_>
-          <internalNodes>0 -1 135 -0.0072636292316019535</internalNodes>
-          <leafValues>0.25052666664123535 -0.4619112014770508</leafValues>
+          <internalNodes>0 -1 70 -0.00269844988361001</internalNodes>
+          <leafValues>0.5251094102859497 -0.208547443151474</leafValues>
+        </_>
+        <_>
+          <internalNodes>0 -1 57 0.0013726619072258472</internalNodes>
+          <leafValues>-0.19608841836452484 0.6424418687820435</leafValues>
+        </_>
+        <_>
+          <internalNodes>0 -1 52 0.13337326049804688</internalNodes>
+          <leafValues>-0.1622210144996643 0.6379728317260742</leafValues>
         </_>
       </weakClassifiers>
     </_>
     <!-- stage 12 -->
     <_>
-      <maxWeakCount>15</maxWeakCount>
-      <stageThreshold>-1.0171579122543335</stageThreshold>
+      <maxWeakCount>10</maxWeakCount>
+      <stageThreshold>-0.9923723936080933</stageThreshold>
       <weakClassifiers>
         <_>
-          <internalNodes>0 -1 25 0.006702176295220852</internalNodes>
-          <leafValues>0.22336700558662415 -0.6120074987411499</leafValues>
+          <internalNodes>0 -1 137 0.006832358427345753</internalNodes>
+          <leafValues>-0.3288106322288513 0.7480810284614563</leafValues>
         </_>
         <_>
-          <internalNodes>0 -1 130 0.012268152087926865</internalNodes>
-          <leafValues>-0.16328813135623932 0.9235471487045288</leafValues>
+          <internalNodes>0 -1 19 0.00528700090944767</internalNodes>
+          <leafValues>0.29631003737449646 -0.8140900731086731</leafValues>
         </_>
         <_>
-          <internalNodes>0 -1 76 0.002042644890025258</internalNodes>
-          <leafValues>0.20605923235416412 -0.7486274242401123</leafValues>
+          <internalNodes>0 -1 8 0.003906695172190666</internalNodes>
+          <leafValues>-0.2608868181705475 0.9549325704574585</leafValues>
         </_>
         <_>
-          <internalNodes>0 -1 28 0.0019391437526792288</internalNodes>
-          <leafValues>-0.18142707645893097 0.9321397542953491</leafValues>
+          <internalNodes>0 -1 17 0.0020666932687163353</internalNodes>
+          <leafValues>-0.22686783969402313 0.7739156484603882</leafValues>
         </_>
         <_>
-          <internalNodes>0 -1 126 -0.003989864140748978</internalNodes>
-          <leafValues>0.7472987174987793 -0.13923488557338715</leafValues>
+          <internalNodes>0 -1 67 0.0019491096027195454</internalNodes>
+          <leafValues>-0.21601960062980652 0.7469862103462219</leafValues>
         </_>
         <_>
-          <internalNodes>0 -1 22 0.017670072615146637</internalNodes>
-          <leafValues>-0.3674929440021515 0.38830697536468506</leafValues>
+          <internalNodes>0 -1 121 -0.0005633945693261921</internalNodes>
+          <leafValues>-0.591799259185791 0.37110865116119385</leafValues>
         </_>
         <_>
-          <internalNodes>0 -1 63 -0.0013441519113257527</internalNodes>
-          <leafValues>0.8832072019577026 -0.1528892070055008</leafValues>
+          <internalNodes>0 -1 133 -0.002775692380964756</internalNodes>
+          <leafValues>0.58702152967453 -0.36071765422821045</leafValues>
         </_>
         <_>
-          <internalNodes>0 -1 95 -0.0006198806222528219</internalNodes>
-          <leafValues>0.6783032417297363 -0.16327211260795593</leafValues>
+          <internalNodes>0 -1 0 -0.00011838323553092778</internalNodes>
+          <leafValues>-0.5391832590103149 0.3854404091835022</leafValues>
         </_>
         <_>
-          <internalNodes>0 -1 79 0.005489187315106392</internalNodes>
-          <leafValues>-0.1686592549085617 0.6661575436592102</leafValues>
+          <internalNodes>0 -1 129 0.027321897447109222</internalNodes>
+          <leafValues>-0.28338244557380676 0.6970198750495911</leafValues>
         </_>
         <_>
-          <internalNodes>0 -1 106 0.05260086432099342</internalNodes>
-          <leafValues>-0.2555757761001587 0.5185355544090271</leafValues>
-        </_>
-        <_>
-          <internalNodes>0 -1 12 -0.008839203044772148</internalNodes>
-          <leafValues>0.49381500482559204 -0.34710389375686646</leafValues>
-        </_>
-        <_>
-          <internalNodes>0 -1 71 -0.002959388541057706</internalNodes>
-          <leafValues>0.7028232216835022 -0.21454475820064545</leafValues>
-        </_>
-        <_>
-          <internalNodes>0 -1 42 0.03548865020275116</internalNodes>
-          <leafValues>-0.19028808176517487 0.5818890333175659</leafValues>
-        </_>
-        <_>
-          <internalNodes>0 -1 70 0.0009378934046253562</internalNodes>
-          <leafValues>-0.20570306479930878 0.6060126423835754</leafValues>
-        </_>
-        <_>
-          <internalNodes>0 -1 46 0.05406875163316727</internalNodes>
-          <leafValues>-0.3042159676551819 0.4425514340400696</leafValues>
+          <internalNodes>0 -1 71 -0.006126502528786659</internalNodes>
+          <leafValues>0.734758734703064 -0.23854871094226837</leafValues>
         </_>
       </weakClassifiers>
     </_>
     <!-- stage 13 -->
     <_>
-      <maxWeakCount>12</maxWeakCount>
-      <stageThreshold>-1.4864884614944458</stageThreshold>
+      <maxWeakCount>13</maxWeakCount>
+      <stageThreshold>-1.0416145324707031</stageThreshold>
       <weakClassifiers>
         <_>
-          <internalNodes>0 -1 36 -1.4590426872018725e-05</internalNodes>
-          <leafValues>0.5520550608634949 -0.40176576375961304</leafValues>
+          <internalNodes>0 -1 118 -0.0004973984905518591</internalNodes>
+          <leafValues>-0.7671191692352295 0.21645455062389374</leafValues>
         </_>
         <_>
-          <internalNodes>0 -1 120 -0.00026669615181162953</internalNodes>
-          <leafValues>0.6107369661331177 -0.3124973773956299</leafValues>
+          <internalNodes>0 -1 89 0.023569751530885696</internalNodes>
+          <leafValues>-0.3508574366569519 0.5378029346466064</leafValues>
         </_>
         <_>
-          <internalNodes>0 -1 82 0.005826886277645826</internalNodes>
-          <leafValues>-0.24666549265384674 0.7258468270301819</leafValues>
+          <internalNodes>0 -1 77 -0.0004946041153743863</internalNodes>
+          <leafValues>0.40224677324295044 -0.4249378442764282</leafValues>
         </_>
         <_>
-          <internalNodes>0 -1 105 0.0035242969170212746</internalNodes>
-          <leafValues>-0.19659917056560516 0.9040427207946777</leafValues>
+          <internalNodes>0 -1 87 0.004940453916788101</internalNodes>
+          <leafValues>0.26362550258636475 -0.6109190583229065</leafValues>
         </_>
         <_>
-          <internalNodes>0 -1 18 -0.0053054881282150745</internalNodes>
-          <leafValues>-0.7061682939529419 0.3002795875072479</leafValues>
+          <internalNodes>0 -1 23 -0.004622889216989279</internalNodes>
+          <leafValues>0.6033986210823059 -0.27261894941329956</leafValues>
         </_>
         <_>
-          <internalNodes>0 -1 17 -0.00024746143026277423</internalNodes>
-          <leafValues>0.4174824655056 -0.5068661570549011</leafValues>
+          <internalNodes>0 -1 39 -0.007018572650849819</internalNodes>
+          <leafValues>0.2753332257270813 -0.5808583498001099</leafValues>
         </_>
         <_>
-          <internalNodes>0 -1 23 -0.004761888645589352</internalNodes>
-          <leafValues>0.44886264204978943 -0.41084346175193787</leafValues>
+          <internalNodes>0 -1 126 -0.00589179340749979</internalNodes>
+          <leafValues>0.9204160571098328 -0.16280300915241241</leafValues>
         </_>
         <_>
-          <internalNodes>0 -1 81 -0.002827058546245098</internalNodes>
-          <leafValues>0.6441624164581299 -0.28056806325912476</leafValues>
+          <internalNodes>0 -1 72 0.0027391542680561543</internalNodes>
+          <leafValues>0.1947035789489746 -0.785781979560852</leafValues>
         </_>
         <_>
-          <internalNodes>0 -1 1 -0.0004188729217275977</internalNodes>
-          <leafValues>0.5742866396903992 -0.2845621407032013</leafValues>
+          <internalNodes>0 -1 114 -0.14725928008556366</internalNodes>
+          <leafValues>0.5468377470970154 -0.25256046652793884</leafValues>
         </_>
         <_>
-          <internalNodes>0 -1 45 -0.0034405929036438465</internalNodes>
-          <leafValues>0.3552914261817932 -0.5323312282562256</leafValues>
+          <internalNodes>0 -1 108 0.04655461758375168</internalNodes>
+          <leafValues>-0.20251353085041046 0.7774605751037598</leafValues>
         </_>
         <_>
-          <internalNodes>0 -1 96 0.001590987667441368</internalNodes>
-          <leafValues>-0.23556149005889893 0.867264986038208</leafValues>
+          <internalNodes>0 -1 125 -0.0021060374565422535</internalNodes>
+          <leafValues>0.5901322364807129 -0.20640452206134796</leafValues>
         </_>
         <_>
-          <internalNodes>0 -1 66 0.0012557914014905691</internalNodes>
-          <leafValues>-0.19047895073890686 0.8239426016807556</leafValues>
+          <internalNodes>0 -1 58 -0.00047827401431277394</internalNodes>
+          <leafValues>-0.5870813727378845 0.23796840012073517</leafValues>
+        </_>
+        <_>
+          <internalNodes>0 -1 82 0.011552087962627411</internalNodes>
+          <leafValues>-0.2503592073917389 0.591012716293335</leafValues>
         </_>
       </weakClassifiers>
     </_>
   </stages>
   <features>
+    <_>
+      <rects>
+        <_>18 14 2 1 -1.0</_>
+        <_>19 14 1 1 2.0</_>
+      </rects>
+      <tilted>0</tilted>
+    </_>
     <_>
       <rects>
         <_>18 10 2 3 -1.0</_>
@@ -948,8 +967,8 @@
     </_>
     <_>
       <rects>
-        <_>16 12 2 3 -1.0</_>
-        <_>17 12 1 3 2.0</_>
+        <_>2 12 2 3 -1.0</_>
+        <_>3 12 1 3 2.0</_>
       </rects>
       <tilted>0</tilted>
     </_>
@@ -962,15 +981,15 @@
     </_>
     <_>
       <rects>
-        <_>8 8 2 5 -1.0</_>
-        <_>9 8 1 5 2.0</_>
+        <_>16 10 2 5 -1.0</_>
+        <_>17 10 1 5 2.0</_>
       </rects>
       <tilted>0</tilted>
     </_>
     <_>
       <rects>
-        <_>16 10 2 5 -1.0</_>
-        <_>17 10 1 5 2.0</_>
+        <_>22 10 2 5 -1.0</_>
+        <_>23 10 1 5 2.0</_>
       </rects>
       <tilted>0</tilted>
     </_>
@@ -983,8 +1002,8 @@
     </_>
     <_>
       <rects>
-        <_>26 4 2 11 -1.0</_>
-        <_>27 4 1 11 2.0</_>
+        <_>28 8 2 7 -1.0</_>
+        <_>29 8 1 7 2.0</_>
       </rects>
       <tilted>0</tilted>
     </_>
@@ -1011,6 +1030,13 @@
     </_>
     <_>
       <rects>
+        <_>16 12 6 1 -1.0</_>
+        <_>19 12 3 1 2.0</_>
+      </rects>
+      <tilted>0</tilted>
+    </_>
+    <_>
+      <rects>
         <_>32 12 6 1 -1.0</_>
         <_>35 12 3 1 2.0</_>
       </rects>
@@ -1032,6 +1058,34 @@
     </_>
     <_>
       <rects>
+        <_>34 0 6 5 -1.0</_>
+        <_>37 0 3 5 2.0</_>
+      </rects>
+      <tilted>0</tilted>
+    </_>
+    <_>
+      <rects>
+        <_>8 2 6 5 -1.0</_>
+        <_>11 2 3 5 2.0</_>
+      </rects>
+      <tilted>0</tilted>
+    </_>
+    <_>
+      <rects>
+        <_>16 8 6 5 -1.0</_>
+        <_>19 8 3 5 2.0</_>
+      </rects>
+      <tilted>0</tilted>
+    </_>
+    <_>
+      <rects>
+        <_>18 8 6 5 -1.0</_>
+        <_>21 8 3 5 2.0</_>
+      </rects>
+      <tilted>0</tilted>
+    </_>
+    <_>
+      <rects>
         <_>14 10 6 5 -1.0</_>
         <_>17 10 3 5 2.0</_>
       </rects>
@@ -1046,29 +1100,22 @@
     </_>
     <_>
       <rects>
-        <_>0 8 6 7 -1.0</_>
-        <_>3 8 3 7 2.0</_>
+        <_>34 6 6 9 -1.0</_>
+        <_>37 6 3 9 2.0</_>
       </rects>
       <tilted>0</tilted>
     </_>
     <_>
       <rects>
-        <_>20 10 10 1 -1.0</_>
-        <_>25 10 5 1 2.0</_>
+        <_>22 10 10 1 -1.0</_>
+        <_>27 10 5 1 2.0</_>
       </rects>
       <tilted>0</tilted>
     </_>
     <_>
       <rects>
-        <_>16 10 10 3 -1.0</_>
-        <_>21 10 5 3 2.0</_>
-      </rects>
-      <tilted>0</tilted>
-    </_>
-    <_>
-      <rects>
-        <_>30 10 10 3 -1.0</_>
-        <_>35 10 5 3 2.0</_>
+        <_>2 14 10 1 -1.0</_>
+        <_>7 14 5 1 2.0</_>
       </rects>
       <tilted>0</tilted>
     </_>
@@ -1081,8 +1128,29 @@
     </_>
     <_>
       <rects>
-        <_>14 8 10 7 -1.0</_>
-        <_>19 8 5 7 2.0</_>
+        <_>16 8 10 7 -1.0</_>
+        <_>21 8 5 7 2.0</_>
+      </rects>
+      <tilted>0</tilted>
+    </_>
+    <_>
+      <rects>
+        <_>18 6 14 1 -1.0</_>
+        <_>25 6 7 1 2.0</_>
+      </rects>
+      <tilted>0</tilted>
+    </_>
+    <_>
+      <rects>
+        <_>26 8 14 1 -1.0</_>
+        <_>33 8 7 1 2.0</_>
+      </rects>
+      <tilted>0</tilted>
+    </_>
+    <_>
+      <rects>
+        <_>0 10 14 3 -1.0</_>
+        <_>7 10 7 3 2.0</_>
       </rects>
       <tilted>0</tilted>
     </_>
@@ -1095,29 +1163,22 @@
     </_>
     <_>
       <rects>
-        <_>0 10 18 1 -1.0</_>
-        <_>9 10 9 1 2.0</_>
+        <_>12 2 14 5 -1.0</_>
+        <_>19 2 7 5 2.0</_>
       </rects>
       <tilted>0</tilted>
     </_>
     <_>
       <rects>
-        <_>18 2 22 1 -1.0</_>
-        <_>29 2 11 1 2.0</_>
+        <_>16 6 18 9 -1.0</_>
+        <_>25 6 9 9 2.0</_>
       </rects>
       <tilted>0</tilted>
     </_>
     <_>
       <rects>
-        <_>2 12 22 3 -1.0</_>
-        <_>13 12 11 3 2.0</_>
-      </rects>
-      <tilted>0</tilted>
-    </_>
-    <_>
-      <rects>
-        <_>10 12 26 3 -1.0</_>
-        <_>23 12 13 3 2.0</_>
+        <_>0 12 26 1 -1.0</_>
+        <_>13 12 13 1 2.0</_>
       </rects>
       <tilted>0</tilted>
     </_>
@@ -1130,29 +1191,15 @@
     </_>
     <_>
       <rects>
-        <_>4 12 1 2 -1.0</_>
-        <_>4 13 1 1 2.0</_>
+        <_>18 4 1 2 -1.0</_>
+        <_>18 5 1 1 2.0</_>
       </rects>
       <tilted>0</tilted>
     </_>
     <_>
       <rects>
-        <_>36 10 1 6 -1.0</_>
-        <_>36 13 1 3 2.0</_>
-      </rects>
-      <tilted>0</tilted>
-    </_>
-    <_>
-      <rects>
-        <_>0 0 1 14 -1.0</_>
-        <_>0 7 1 7 2.0</_>
-      </rects>
-      <tilted>0</tilted>
-    </_>
-    <_>
-      <rects>
-        <_>28 10 3 2 -1.0</_>
-        <_>28 11 3 1 2.0</_>
+        <_>0 4 1 10 -1.0</_>
+        <_>0 9 1 5 2.0</_>
       </rects>
       <tilted>0</tilted>
     </_>
@@ -1165,13 +1212,6 @@
     </_>
     <_>
       <rects>
-        <_>12 8 3 6 -1.0</_>
-        <_>12 11 3 3 2.0</_>
-      </rects>
-      <tilted>0</tilted>
-    </_>
-    <_>
-      <rects>
         <_>8 10 3 6 -1.0</_>
         <_>8 13 3 3 2.0</_>
       </rects>
@@ -1179,29 +1219,8 @@
     </_>
     <_>
       <rects>
-        <_>28 4 3 10 -1.0</_>
-        <_>28 9 3 5 2.0</_>
-      </rects>
-      <tilted>0</tilted>
-    </_>
-    <_>
-      <rects>
-        <_>8 12 5 2 -1.0</_>
-        <_>8 13 5 1 2.0</_>
-      </rects>
-      <tilted>0</tilted>
-    </_>
-    <_>
-      <rects>
-        <_>12 12 5 2 -1.0</_>
-        <_>12 13 5 1 2.0</_>
-      </rects>
-      <tilted>0</tilted>
-    </_>
-    <_>
-      <rects>
-        <_>28 6 7 6 -1.0</_>
-        <_>28 9 7 3 2.0</_>
+        <_>10 4 3 10 -1.0</_>
+        <_>10 9 3 5 2.0</_>
       </rects>
       <tilted>0</tilted>
     </_>
@@ -1214,78 +1233,36 @@
     </_>
     <_>
       <rects>
-        <_>4 10 9 6 -1.0</_>
-        <_>4 13 9 3 2.0</_>
+        <_>6 14 11 2 -1.0</_>
+        <_>6 15 11 1 2.0</_>
       </rects>
       <tilted>0</tilted>
     </_>
     <_>
       <rects>
-        <_>20 0 11 6 -1.0</_>
-        <_>20 3 11 3 2.0</_>
+        <_>12 12 15 2 -1.0</_>
+        <_>12 13 15 1 2.0</_>
       </rects>
       <tilted>0</tilted>
     </_>
     <_>
       <rects>
-        <_>28 2 11 6 -1.0</_>
-        <_>28 5 11 3 2.0</_>
+        <_>22 14 17 2 -1.0</_>
+        <_>22 15 17 1 2.0</_>
       </rects>
       <tilted>0</tilted>
     </_>
     <_>
       <rects>
-        <_>10 10 15 6 -1.0</_>
-        <_>10 13 15 3 2.0</_>
+        <_>0 0 25 6 -1.0</_>
+        <_>0 3 25 3 2.0</_>
       </rects>
       <tilted>0</tilted>
     </_>
     <_>
       <rects>
-        <_>0 0 15 10 -1.0</_>
-        <_>0 5 15 5 2.0</_>
-      </rects>
-      <tilted>0</tilted>
-    </_>
-    <_>
-      <rects>
-        <_>12 8 19 2 -1.0</_>
-        <_>12 9 19 1 2.0</_>
-      </rects>
-      <tilted>0</tilted>
-    </_>
-    <_>
-      <rects>
-        <_>0 10 19 6 -1.0</_>
-        <_>0 13 19 3 2.0</_>
-      </rects>
-      <tilted>0</tilted>
-    </_>
-    <_>
-      <rects>
-        <_>16 0 21 6 -1.0</_>
-        <_>16 3 21 3 2.0</_>
-      </rects>
-      <tilted>0</tilted>
-    </_>
-    <_>
-      <rects>
-        <_>0 4 21 10 -1.0</_>
-        <_>0 9 21 5 2.0</_>
-      </rects>
-      <tilted>0</tilted>
-    </_>
-    <_>
-      <rects>
-        <_>4 14 25 2 -1.0</_>
-        <_>4 15 25 1 2.0</_>
-      </rects>
-      <tilted>0</tilted>
-    </_>
-    <_>
-      <rects>
-        <_>14 2 25 10 -1.0</_>
-        <_>14 7 25 5 2.0</_>
+        <_>2 2 25 10 -1.0</_>
+        <_>2 7 25 5 2.0</_>
       </rects>
       <tilted>0</tilted>
     </_>
@@ -1298,8 +1275,15 @@
     </_>
     <_>
       <rects>
-        <_>0 0 27 6 -1.0</_>
-        <_>0 3 27 3 2.0</_>
+        <_>10 0 29 6 -1.0</_>
+        <_>10 3 29 3 2.0</_>
+      </rects>
+      <tilted>0</tilted>
+    </_>
+    <_>
+      <rects>
+        <_>4 0 29 10 -1.0</_>
+        <_>4 5 29 5 2.0</_>
       </rects>
       <tilted>0</tilted>
     </_>
@@ -1312,13 +1296,6 @@
     </_>
     <_>
       <rects>
-        <_>8 4 31 6 -1.0</_>
-        <_>8 7 31 3 2.0</_>
-      </rects>
-      <tilted>0</tilted>
-    </_>
-    <_>
-      <rects>
         <_>0 14 33 2 -1.0</_>
         <_>0 15 33 1 2.0</_>
       </rects>
@@ -1326,8 +1303,8 @@
     </_>
     <_>
       <rects>
-        <_>2 14 33 2 -1.0</_>
-        <_>2 15 33 1 2.0</_>
+        <_>2 4 33 6 -1.0</_>
+        <_>2 7 33 3 2.0</_>
       </rects>
       <tilted>0</tilted>
     </_>
@@ -1347,8 +1324,8 @@
     </_>
     <_>
       <rects>
-        <_>0 10 37 6 -1.0</_>
-        <_>0 13 37 3 2.0</_>
+        <_>0 0 39 6 -1.0</_>
+        <_>0 3 39 3 2.0</_>
       </rects>
       <tilted>0</tilted>
     </_>
@@ -1375,15 +1352,8 @@
     </_>
     <_>
       <rects>
-        <_>12 4 3 3 -1.0</_>
-        <_>13 4 1 3 3.0</_>
-      </rects>
-      <tilted>0</tilted>
-    </_>
-    <_>
-      <rects>
-        <_>30 4 3 3 -1.0</_>
-        <_>31 4 1 3 3.0</_>
+        <_>2 14 3 1 -1.0</_>
+        <_>3 14 1 1 3.0</_>
       </rects>
       <tilted>0</tilted>
     </_>
@@ -1403,6 +1373,13 @@
     </_>
     <_>
       <rects>
+        <_>20 10 3 3 -1.0</_>
+        <_>21 10 1 3 3.0</_>
+      </rects>
+      <tilted>0</tilted>
+    </_>
+    <_>
+      <rects>
         <_>28 10 3 3 -1.0</_>
         <_>29 10 1 3 3.0</_>
       </rects>
@@ -1410,8 +1387,8 @@
     </_>
     <_>
       <rects>
-        <_>28 2 3 5 -1.0</_>
-        <_>29 2 1 5 3.0</_>
+        <_>16 10 3 5 -1.0</_>
+        <_>17 10 1 5 3.0</_>
       </rects>
       <tilted>0</tilted>
     </_>
@@ -1424,8 +1401,8 @@
     </_>
     <_>
       <rects>
-        <_>22 2 3 7 -1.0</_>
-        <_>23 2 1 7 3.0</_>
+        <_>16 0 3 9 -1.0</_>
+        <_>17 0 1 9 3.0</_>
       </rects>
       <tilted>0</tilted>
     </_>
@@ -1445,15 +1422,22 @@
     </_>
     <_>
       <rects>
-        <_>28 2 3 13 -1.0</_>
-        <_>29 2 1 13 3.0</_>
+        <_>8 0 3 13 -1.0</_>
+        <_>9 0 1 13 3.0</_>
       </rects>
       <tilted>0</tilted>
     </_>
     <_>
       <rects>
-        <_>0 10 9 1 -1.0</_>
-        <_>3 10 3 1 3.0</_>
+        <_>10 0 3 15 -1.0</_>
+        <_>11 0 1 15 3.0</_>
+      </rects>
+      <tilted>0</tilted>
+    </_>
+    <_>
+      <rects>
+        <_>30 0 3 15 -1.0</_>
+        <_>31 0 1 15 3.0</_>
       </rects>
       <tilted>0</tilted>
     </_>
@@ -1494,6 +1478,13 @@
     </_>
     <_>
       <rects>
+        <_>6 12 9 1 -1.0</_>
+        <_>9 12 3 1 3.0</_>
+      </rects>
+      <tilted>0</tilted>
+    </_>
+    <_>
+      <rects>
         <_>22 12 9 1 -1.0</_>
         <_>25 12 3 1 3.0</_>
       </rects>
@@ -1501,15 +1492,8 @@
     </_>
     <_>
       <rects>
-        <_>16 4 9 3 -1.0</_>
-        <_>19 4 3 3 3.0</_>
-      </rects>
-      <tilted>0</tilted>
-    </_>
-    <_>
-      <rects>
-        <_>26 10 9 3 -1.0</_>
-        <_>29 10 3 3 3.0</_>
+        <_>14 12 9 3 -1.0</_>
+        <_>17 12 3 3 3.0</_>
       </rects>
       <tilted>0</tilted>
     </_>
@@ -1522,20 +1506,6 @@
     </_>
     <_>
       <rects>
-        <_>24 8 9 5 -1.0</_>
-        <_>27 8 3 5 3.0</_>
-      </rects>
-      <tilted>0</tilted>
-    </_>
-    <_>
-      <rects>
-        <_>14 10 9 5 -1.0</_>
-        <_>17 10 3 5 3.0</_>
-      </rects>
-      <tilted>0</tilted>
-    </_>
-    <_>
-      <rects>
         <_>16 10 9 5 -1.0</_>
         <_>19 10 3 5 3.0</_>
       </rects>
@@ -1543,22 +1513,29 @@
     </_>
     <_>
       <rects>
-        <_>18 10 9 5 -1.0</_>
-        <_>21 10 3 5 3.0</_>
+        <_>28 10 9 5 -1.0</_>
+        <_>31 10 3 5 3.0</_>
       </rects>
       <tilted>0</tilted>
     </_>
     <_>
       <rects>
-        <_>18 12 15 1 -1.0</_>
-        <_>23 12 5 1 3.0</_>
+        <_>26 2 9 11 -1.0</_>
+        <_>29 2 3 11 3.0</_>
       </rects>
       <tilted>0</tilted>
     </_>
     <_>
       <rects>
-        <_>22 14 15 1 -1.0</_>
-        <_>27 14 5 1 3.0</_>
+        <_>0 8 15 7 -1.0</_>
+        <_>5 8 5 7 3.0</_>
+      </rects>
+      <tilted>0</tilted>
+    </_>
+    <_>
+      <rects>
+        <_>10 10 21 1 -1.0</_>
+        <_>17 10 7 1 3.0</_>
       </rects>
       <tilted>0</tilted>
     </_>
@@ -1571,15 +1548,15 @@
     </_>
     <_>
       <rects>
-        <_>6 6 27 1 -1.0</_>
-        <_>15 6 9 1 3.0</_>
+        <_>10 6 21 3 -1.0</_>
+        <_>17 6 7 3 3.0</_>
       </rects>
       <tilted>0</tilted>
     </_>
     <_>
       <rects>
-        <_>6 10 27 1 -1.0</_>
-        <_>15 10 9 1 3.0</_>
+        <_>18 8 21 7 -1.0</_>
+        <_>25 8 7 7 3.0</_>
       </rects>
       <tilted>0</tilted>
     </_>
@@ -1592,15 +1569,8 @@
     </_>
     <_>
       <rects>
-        <_>12 6 1 3 -1.0</_>
-        <_>12 7 1 1 3.0</_>
-      </rects>
-      <tilted>0</tilted>
-    </_>
-    <_>
-      <rects>
-        <_>32 6 1 3 -1.0</_>
-        <_>32 7 1 1 3.0</_>
+        <_>0 2 39 5 -1.0</_>
+        <_>13 2 13 5 3.0</_>
       </rects>
       <tilted>0</tilted>
     </_>
@@ -1620,6 +1590,13 @@
     </_>
     <_>
       <rects>
+        <_>6 6 3 3 -1.0</_>
+        <_>6 7 3 1 3.0</_>
+      </rects>
+      <tilted>0</tilted>
+    </_>
+    <_>
+      <rects>
         <_>30 6 3 3 -1.0</_>
         <_>30 7 3 1 3.0</_>
       </rects>
@@ -1629,6 +1606,13 @@
       <rects>
         <_>8 10 3 3 -1.0</_>
         <_>8 11 3 1 3.0</_>
+      </rects>
+      <tilted>0</tilted>
+    </_>
+    <_>
+      <rects>
+        <_>24 12 3 3 -1.0</_>
+        <_>24 13 3 1 3.0</_>
       </rects>
       <tilted>0</tilted>
     </_>
@@ -1655,6 +1639,13 @@
     </_>
     <_>
       <rects>
+        <_>18 6 5 3 -1.0</_>
+        <_>18 7 5 1 3.0</_>
+      </rects>
+      <tilted>0</tilted>
+    </_>
+    <_>
+      <rects>
         <_>8 6 5 9 -1.0</_>
         <_>8 9 5 3 3.0</_>
       </rects>
@@ -1662,15 +1653,8 @@
     </_>
     <_>
       <rects>
-        <_>16 2 7 3 -1.0</_>
-        <_>16 3 7 1 3.0</_>
-      </rects>
-      <tilted>0</tilted>
-    </_>
-    <_>
-      <rects>
-        <_>12 8 7 3 -1.0</_>
-        <_>12 9 7 1 3.0</_>
+        <_>28 8 7 3 -1.0</_>
+        <_>28 9 7 1 3.0</_>
       </rects>
       <tilted>0</tilted>
     </_>
@@ -1690,6 +1674,13 @@
     </_>
     <_>
       <rects>
+        <_>26 12 9 3 -1.0</_>
+        <_>26 13 9 1 3.0</_>
+      </rects>
+      <tilted>0</tilted>
+    </_>
+    <_>
+      <rects>
         <_>12 12 11 3 -1.0</_>
         <_>12 13 11 1 3.0</_>
       </rects>
@@ -1704,29 +1695,29 @@
     </_>
     <_>
       <rects>
-        <_>22 0 11 15 -1.0</_>
-        <_>22 5 11 5 3.0</_>
+        <_>14 6 13 3 -1.0</_>
+        <_>14 7 13 1 3.0</_>
       </rects>
       <tilted>0</tilted>
     </_>
     <_>
       <rects>
-        <_>16 6 13 3 -1.0</_>
-        <_>16 7 13 1 3.0</_>
+        <_>16 6 13 9 -1.0</_>
+        <_>16 9 13 3 3.0</_>
       </rects>
       <tilted>0</tilted>
     </_>
     <_>
       <rects>
-        <_>12 10 13 3 -1.0</_>
-        <_>12 11 13 1 3.0</_>
+        <_>6 12 15 3 -1.0</_>
+        <_>6 13 15 1 3.0</_>
       </rects>
       <tilted>0</tilted>
     </_>
     <_>
       <rects>
-        <_>12 6 17 3 -1.0</_>
-        <_>12 7 17 1 3.0</_>
+        <_>8 8 19 3 -1.0</_>
+        <_>8 9 19 1 3.0</_>
       </rects>
       <tilted>0</tilted>
     </_>
@@ -1739,29 +1730,43 @@
     </_>
     <_>
       <rects>
-        <_>12 6 23 9 -1.0</_>
-        <_>12 9 23 3 3.0</_>
+        <_>12 6 21 3 -1.0</_>
+        <_>12 7 21 1 3.0</_>
       </rects>
       <tilted>0</tilted>
     </_>
     <_>
       <rects>
-        <_>10 2 29 3 -1.0</_>
-        <_>10 3 29 1 3.0</_>
+        <_>16 12 23 3 -1.0</_>
+        <_>16 13 23 1 3.0</_>
       </rects>
       <tilted>0</tilted>
     </_>
     <_>
       <rects>
-        <_>6 8 29 3 -1.0</_>
-        <_>6 9 29 1 3.0</_>
+        <_>2 6 25 9 -1.0</_>
+        <_>2 9 25 3 3.0</_>
       </rects>
       <tilted>0</tilted>
     </_>
     <_>
       <rects>
-        <_>6 12 33 3 -1.0</_>
-        <_>6 13 33 1 3.0</_>
+        <_>4 12 31 3 -1.0</_>
+        <_>4 13 31 1 3.0</_>
+      </rects>
+      <tilted>0</tilted>
+    </_>
+    <_>
+      <rects>
+        <_>4 0 31 15 -1.0</_>
+        <_>4 5 31 5 3.0</_>
+      </rects>
+      <tilted>0</tilted>
+    </_>
+    <_>
+      <rects>
+        <_>6 0 31 15 -1.0</_>
+        <_>6 5 31 5 3.0</_>
       </rects>
       <tilted>0</tilted>
     </_>
@@ -1783,14 +1788,6 @@
     </_>
     <_>
       <rects>
-        <_>22 8 2 6 -1.0</_>
-        <_>23 8 1 3 2.0</_>
-        <_>22 11 1 3 2.0</_>
-      </rects>
-      <tilted>0</tilted>
-    </_>
-    <_>
-      <rects>
         <_>16 10 2 6 -1.0</_>
         <_>17 10 1 3 2.0</_>
         <_>16 13 1 3 2.0</_>
@@ -1802,6 +1799,14 @@
         <_>22 10 2 6 -1.0</_>
         <_>23 10 1 3 2.0</_>
         <_>22 13 1 3 2.0</_>
+      </rects>
+      <tilted>0</tilted>
+    </_>
+    <_>
+      <rects>
+        <_>8 6 2 10 -1.0</_>
+        <_>9 6 1 5 2.0</_>
+        <_>8 11 1 5 2.0</_>
       </rects>
       <tilted>0</tilted>
     </_>
@@ -1823,6 +1828,14 @@
     </_>
     <_>
       <rects>
+        <_>34 8 6 2 -1.0</_>
+        <_>37 8 3 1 2.0</_>
+        <_>34 9 3 1 2.0</_>
+      </rects>
+      <tilted>0</tilted>
+    </_>
+    <_>
+      <rects>
         <_>6 10 6 2 -1.0</_>
         <_>9 10 3 1 2.0</_>
         <_>6 11 3 1 2.0</_>
@@ -1831,33 +1844,17 @@
     </_>
     <_>
       <rects>
-        <_>20 10 6 2 -1.0</_>
-        <_>23 10 3 1 2.0</_>
-        <_>20 11 3 1 2.0</_>
+        <_>32 4 6 6 -1.0</_>
+        <_>35 4 3 3 2.0</_>
+        <_>32 7 3 3 2.0</_>
       </rects>
       <tilted>0</tilted>
     </_>
     <_>
       <rects>
-        <_>30 10 6 2 -1.0</_>
-        <_>33 10 3 1 2.0</_>
-        <_>30 11 3 1 2.0</_>
-      </rects>
-      <tilted>0</tilted>
-    </_>
-    <_>
-      <rects>
-        <_>2 6 6 6 -1.0</_>
-        <_>5 6 3 3 2.0</_>
-        <_>2 9 3 3 2.0</_>
-      </rects>
-      <tilted>0</tilted>
-    </_>
-    <_>
-      <rects>
-        <_>26 6 6 6 -1.0</_>
-        <_>29 6 3 3 2.0</_>
-        <_>26 9 3 3 2.0</_>
+        <_>16 8 6 6 -1.0</_>
+        <_>19 8 3 3 2.0</_>
+        <_>16 11 3 3 2.0</_>
       </rects>
       <tilted>0</tilted>
     </_>
@@ -1866,6 +1863,14 @@
         <_>0 2 6 14 -1.0</_>
         <_>3 2 3 7 2.0</_>
         <_>0 9 3 7 2.0</_>
+      </rects>
+      <tilted>0</tilted>
+    </_>
+    <_>
+      <rects>
+        <_>0 8 10 2 -1.0</_>
+        <_>5 8 5 1 2.0</_>
+        <_>0 9 5 1 2.0</_>
       </rects>
       <tilted>0</tilted>
     </_>
@@ -1895,6 +1900,14 @@
     </_>
     <_>
       <rects>
+        <_>2 12 10 2 -1.0</_>
+        <_>7 12 5 1 2.0</_>
+        <_>2 13 5 1 2.0</_>
+      </rects>
+      <tilted>0</tilted>
+    </_>
+    <_>
+      <rects>
         <_>30 6 10 6 -1.0</_>
         <_>35 6 5 3 2.0</_>
         <_>30 9 5 3 2.0</_>
@@ -1903,65 +1916,33 @@
     </_>
     <_>
       <rects>
-        <_>0 8 10 6 -1.0</_>
-        <_>5 8 5 3 2.0</_>
-        <_>0 11 5 3 2.0</_>
+        <_>24 0 14 2 -1.0</_>
+        <_>31 0 7 1 2.0</_>
+        <_>24 1 7 1 2.0</_>
       </rects>
       <tilted>0</tilted>
     </_>
     <_>
       <rects>
-        <_>6 10 14 2 -1.0</_>
-        <_>13 10 7 1 2.0</_>
-        <_>6 11 7 1 2.0</_>
+        <_>26 14 14 2 -1.0</_>
+        <_>33 14 7 1 2.0</_>
+        <_>26 15 7 1 2.0</_>
       </rects>
       <tilted>0</tilted>
     </_>
     <_>
       <rects>
-        <_>8 2 14 6 -1.0</_>
-        <_>15 2 7 3 2.0</_>
-        <_>8 5 7 3 2.0</_>
+        <_>18 2 18 6 -1.0</_>
+        <_>27 2 9 3 2.0</_>
+        <_>18 5 9 3 2.0</_>
       </rects>
       <tilted>0</tilted>
     </_>
     <_>
       <rects>
-        <_>8 6 14 6 -1.0</_>
-        <_>15 6 7 3 2.0</_>
-        <_>8 9 7 3 2.0</_>
-      </rects>
-      <tilted>0</tilted>
-    </_>
-    <_>
-      <rects>
-        <_>24 6 14 10 -1.0</_>
-        <_>31 6 7 5 2.0</_>
-        <_>24 11 7 5 2.0</_>
-      </rects>
-      <tilted>0</tilted>
-    </_>
-    <_>
-      <rects>
-        <_>0 4 18 10 -1.0</_>
-        <_>9 4 9 5 2.0</_>
-        <_>0 9 9 5 2.0</_>
-      </rects>
-      <tilted>0</tilted>
-    </_>
-    <_>
-      <rects>
-        <_>0 2 18 14 -1.0</_>
-        <_>9 2 9 7 2.0</_>
-        <_>0 9 9 7 2.0</_>
-      </rects>
-      <tilted>0</tilted>
-    </_>
-    <_>
-      <rects>
-        <_>4 10 30 6 -1.0</_>
-        <_>19 10 15 3 2.0</_>
-        <_>4 13 15 3 2.0</_>
+        <_>18 0 22 14 -1.0</_>
+        <_>29 0 11 7 2.0</_>
+        <_>18 7 11 7 2.0</_>
       </rects>
       <tilted>0</tilted>
     </_>
