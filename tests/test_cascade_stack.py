@@ -185,6 +185,8 @@ def test_stack_end_to_end_into_the_rrd(tmp_path: Path) -> None:
         "vj_passive",
         "--variant",
         "vj_active",
+        "--variant",
+        "bsd_baseline",
         "--frames",
         "0:12",
         "-o",
@@ -203,3 +205,4 @@ def test_stack_end_to_end_into_the_rrd(tmp_path: Path) -> None:
         ):
             df = read_rrd(out, f"/{v}/{entity}")
             assert len(df) > 0, entity
+    assert len(read_rrd(out, "/bsd_baseline/detector/boxes")) > 0  # beside the seed-001 stack
