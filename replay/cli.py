@@ -13,6 +13,7 @@ from collections.abc import Callable, Iterator, Sequence
 from contextlib import contextmanager
 from pathlib import Path
 
+from replay import cascade_cli
 from replay.errors import InputError
 
 BUNDLED_RECORDINGS = Path(__file__).resolve().parent.parent / "recordings"
@@ -145,6 +146,7 @@ def build_parser() -> argparse.ArgumentParser:
         "--csv", type=Path, default=Path("out/sweep.csv"), help="table as CSV (default out/sweep.csv)"
     )
     sw.add_argument("-j", "--jobs", type=int, help="processes (default: one per core)")
+    cascade_cli.add_commands(commands)
     return parser
 
 
@@ -169,6 +171,8 @@ def main(argv: Sequence[str] | None = None) -> int:
             return _report(args)
         if command == "sweep":
             return _sweep(args)
+        if command in cascade_cli.COMMANDS:
+            return cascade_cli.run(args)
         return _import(args)
     except InputError as exc:
         print(f"replay: error: {exc}", file=sys.stderr)

@@ -80,6 +80,13 @@ SHOTS = [
         for n in BEFORE_COLLISION
     ],
     Shot("seed001_bsd_highway_ab", "synth_bsd_highway.mcap", ("bsd_baseline", "bsd_proposed"), closing_frame),
+    # Seed 002 on the real Udacity clip: two cars ahead, no truth (frame 30 of 38).
+    Shot(
+        "seed002_udacity_vehdet_ab",
+        "udacity_vehdet_test_video.mcap",
+        ("vj_passive", "vj_active"),
+        lambda _: 30,
+    ),
 ]
 
 

@@ -60,6 +60,7 @@ pytestmark = pytest.mark.skipif(_missing() is not None, reason=str(_missing()))
 RUNS = [
     ("seed000", "synth_shaky.mcap", ("original", "improved"), "0:40", 35),
     ("seed001", "synth_bsd_highway.mcap", ("bsd_baseline", "bsd_proposed"), "0:40", 35),
+    ("seed002", "synth_approach.mcap", ("vj_passive", "vj_active"), "0:40", 35),
 ]
 
 
