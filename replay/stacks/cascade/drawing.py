@@ -51,6 +51,9 @@ def log_series_styles(rec: rr.RecordingStream, variant: str, stages: list[str]) 
             series_style(rec, f"{prefix}/metrics/{name}", f"{variant} {name} (run so far)")
 
 
+LABELLED_NEAREST = 4
+
+
 @log_result.register
 def _(result: CascadeDetections, rec: rr.RecordingStream, prefix: str) -> None:
     rec.log(
@@ -99,12 +102,15 @@ def _(result: TrackingResult, rec: rr.RecordingStream, prefix: str) -> None:
 @log_result.register
 def _(result: DistanceResult, rec: rr.RecordingStream, prefix: str) -> None:
     v = result.vehicles
+    # Labels on the nearest few only: on real frames the cascades can hold dozens of tracks, and
+    # a label on each made the camera view unreadable (hover any box for its own).
+    nearest_ids = {id(x) for x in sorted(v, key=lambda x: x.Z)[:LABELLED_NEAREST]}
     rec.log(
         f"{prefix}/boxes",
         rr.Boxes2D(
             array=boxes_array([x.box for x in v]),
             array_format=rr.Box2DFormat.XYXY,
-            labels=[f"#{x.track_id} {x.Z:.1f} m" for x in v],
+            labels=[f"#{x.track_id} {x.Z:.1f} m" if id(x) in nearest_ids else "" for x in v],
             colors=[STATE_COLOURS[x.state] for x in v],
             radii=0.5,
             show_labels=True,
