@@ -314,3 +314,35 @@ def test_seed001_run_marks_false_and_missed_detections(tmp_path: Path) -> None:
     assert run.scalars("/markers/bsd_baseline/false_detections").tolist() == false_counts
     assert run.scalars("/markers/bsd_baseline/missed_detections").tolist() == missed_counts
     assert sum(missed_counts) + sum(false_counts) > 0  # the drive exercises both
+
+
+def test_eval_gives_the_thesis_metrics_for_seed002(tmp_path: Path) -> None:
+    """TDR, FPR, ATF, AFF, AFV (formulas 5-1..5-5) in `replay eval`, from the per-frame counts the
+    run logged: TDR = true / actual, FPR = false / (actual + false), A*F per frame, AFV per vehicle."""
+    rrd = tmp_path / "vj.rrd"
+    result = run_cli(
+        "run",
+        str(RECORDINGS / "synth_approach.mcap"),
+        "--variant",
+        "vj_active",
+        "--frames",
+        "100:130",
+        "-o",
+        str(rrd),
+    )
+    assert result.returncode == 0, result.stderr
+    assert "TDR" in result.stderr  # in the run summary too
+    out = tmp_path / "e.json"
+    assert run_cli("eval", str(rrd), "--json", str(out)).returncode == 0
+    (row,) = json.loads(out.read_text())["clips"]
+    run = read_run(rrd)
+    true, false, missed = (
+        np.nansum(run.scalars(f"/vj_active/metrics/{k}")) for k in ("true", "false", "missed")
+    )
+    actual, frames = true + missed, np.isfinite(run.scalars("/vj_active/metrics/true")).sum()
+    assert row["TDR"] == pytest.approx(true / actual, abs=1e-4)
+    assert row["FPR"] == pytest.approx(false / (actual + false), abs=1e-4)
+    assert row["ATF"] == pytest.approx(true / frames, abs=1e-4)
+    assert row["AFF"] == pytest.approx(false / frames, abs=1e-4)
+    assert row["AFV"] == pytest.approx(false / actual, abs=1e-4)
+    assert row["precision"] is not None  # the raw cascade detections against the true boxes

@@ -2,7 +2,7 @@
 (``layout``) of the Viola-Jones / LK / pinhole-distance stack over ``stages/cascade/``."""
 
 from replay.stacks.base import Scoring, Stack
-from replay.stacks.cascade import drawing, layout, wiring
+from replay.stacks.cascade import drawing, layout, scoring, wiring
 
 STACK = Stack(
     name="cascade",
@@ -13,7 +13,7 @@ STACK = Stack(
     series_views=layout.series_views,
     log_static=drawing.log_series_styles,
     # Markers: the raw cascade detections against the true boxes, per frame.
-    scoring=Scoring(detections="cascade/boxes"),
+    scoring=Scoring(detections="cascade/boxes", stage_metrics=scoring.stage_metrics),
     # A track lives on LK for N_tracked = 10 frames and needs min_detections = 2 to start: 1 s
     # (30 frames) covers both.
     settle_s=1.0,
