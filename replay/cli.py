@@ -146,6 +146,9 @@ def build_parser() -> argparse.ArgumentParser:
         "--csv", type=Path, default=Path("out/sweep.csv"), help="table as CSV (default out/sweep.csv)"
     )
     sw.add_argument("-j", "--jobs", type=int, help="processes (default: one per core)")
+    sw.add_argument(
+        "--frames", type=_frame_range, default=(0, None), metavar="A:B", help="only frames A to B"
+    )
     cascade_cli.add_commands(commands)
     return parser
 
@@ -398,7 +401,7 @@ def _sweep(args: argparse.Namespace) -> int:
     for path in args.recordings:
         if not path.exists():
             raise InputError(path, "file not found")
-    table, keys = sweep(args.recordings, variant, settings, args.jobs)
+    table, keys = sweep(args.recordings, variant, settings, args.jobs, args.frames)
     ranked = rank(aggregate(table, keys), args.metric)
     print(format_table(ranked))
     write_csv(ranked, args.csv)

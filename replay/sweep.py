@@ -66,16 +66,18 @@ def grid(
     return points
 
 
-def _run_point(job: tuple[int, dict[str, Any], Variant, Path, str]) -> list[dict[str, object]]:
+def _run_point(
+    job: tuple[int, dict[str, Any], Variant, Path, str, tuple[int, int | None]],
+) -> list[dict[str, object]]:
     """One grid point on one recording (runs in a worker process)."""
-    index, point, variant, recording_path, tmp = job
+    index, point, variant, recording_path, tmp, (start, stop) = job
     from replay.markers import rows, score_run
     from replay.readers import open_recording
     from replay.runner import run_recording
     from replay.signals import read_run
 
     output = Path(tmp) / f"point{index}_{recording_path.stem}.rrd"
-    run_recording(open_recording(recording_path), [variant], output)
+    run_recording(open_recording(recording_path), [variant], output, start=start, stop=stop)
     result = []
     for row in rows(score_run(read_run(output))):
         result.append({"point": index, **point, **row})
@@ -122,8 +124,9 @@ def sweep(
     variant: Variant,
     settings: list[tuple[str, str, list[Any]]],
     workers: int | None = None,
+    frames: tuple[int, int | None] = (0, None),
 ) -> tuple[list[dict[str, object]], list[str]]:
-    """Run the grid; returns the per-recording rows and the setting columns."""
+    """Run the grid on frames A:B of each recording; returns the rows and the setting columns."""
     from replay.pipeline import Pipeline
 
     points = grid(variant, settings)
@@ -132,7 +135,7 @@ def sweep(
     keys = [f"{s}.{p}" for s, p, _ in settings]
     workers = workers or min(os.cpu_count() or 1, len(points) * len(recordings))
     with tempfile.TemporaryDirectory(prefix="replay-sweep-") as tmp:
-        jobs = [(i, point, v, r, tmp) for i, (point, v) in enumerate(points) for r in recordings]
+        jobs = [(i, point, v, r, tmp, frames) for i, (point, v) in enumerate(points) for r in recordings]
         if workers <= 1:
             results = [_run_point(job) for job in jobs]
         else:

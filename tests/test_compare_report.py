@@ -245,6 +245,8 @@ def test_sweep_ranks_the_grid_and_writes_csv(tmp_path: Path) -> None:
         "lgmd.T_sp=0.7,0.78",
         "--metric",
         "lead_time_s",
+        "--frames",
+        "100:164",
         "--csv",
         str(out),
     )
