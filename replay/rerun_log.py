@@ -54,6 +54,12 @@ def boxes_array(array: Any) -> np.ndarray:
     return np.asarray(array, dtype=np.float32).reshape(-1, 4)
 
 
+def xyxy_boxes(boxes: Any, **style: Any) -> rr.Boxes2D:
+    """Boxes given as (x1, y1, x2, y2) rows (any sequence, also empty), with their style
+    (labels, colors, class_ids, radii, show_labels...): how every stack draws its boxes."""
+    return rr.Boxes2D(array=boxes_array(boxes), array_format=rr.Box2DFormat.XYXY, **style)
+
+
 def log_ground_truth_styles(rec: rr.RecordingStream) -> None:
     series_style(rec, "/ground_truth/pitch_deg", "true pitch (deg)", colors=GT_COLOUR, widths=2.0)
     for axis in ("dx", "dy"):

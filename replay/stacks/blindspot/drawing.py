@@ -15,11 +15,11 @@ import rerun as rr
 
 from replay.rerun_log import (
     GT_COLOUR,
-    boxes_array,
     encode_jpeg,
     event_state,
     log_result,
     series_style,
+    xyxy_boxes,
 )
 from stages.blindspot.box_tracking import BoxTrackingResult
 from stages.blindspot.detector import Detections
@@ -137,9 +137,8 @@ def _(result: VanishingPoint, rec: rr.RecordingStream, prefix: str) -> None:
 def _(result: Detections, rec: rr.RecordingStream, prefix: str) -> None:
     rec.log(
         f"{prefix}/boxes",
-        rr.Boxes2D(
-            array=boxes_array(result.boxes),
-            array_format=rr.Box2DFormat.XYXY,
+        xyxy_boxes(
+            result.boxes,
             labels=list(result.class_names),
             colors=DETECTION_COLOUR,
             radii=0.5,
@@ -161,9 +160,8 @@ def _(result: BoxTrackingResult, rec: rr.RecordingStream, prefix: str) -> None:
     tracks = result.tracks
     rec.log(
         f"{prefix}/boxes",
-        rr.Boxes2D(
-            array=boxes_array([t.box for t in tracks]),
-            array_format=rr.Box2DFormat.XYXY,
+        xyxy_boxes(
+            [t.box for t in tracks],
             class_ids=[t.track_id for t in tracks],
             labels=[f"#{t.track_id} {t.class_name}" for t in tracks],
             show_labels=False,
@@ -188,9 +186,8 @@ def _(result: CollisionRisk, rec: rr.RecordingStream, prefix: str) -> None:
     objects = result.objects
     rec.log(
         f"{prefix}/boxes",
-        rr.Boxes2D(
-            array=boxes_array([o.box for o in objects]),
-            array_format=rr.Box2DFormat.XYXY,
+        xyxy_boxes(
+            [o.box for o in objects],
             colors=[LEVEL_COLOURS[o.level] for o in objects],
             labels=[_risk_label(o) for o in objects],
             radii=[2.5 if o.level else 1.0 for o in objects],

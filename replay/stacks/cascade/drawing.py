@@ -13,7 +13,7 @@ from __future__ import annotations
 import numpy as np
 import rerun as rr
 
-from replay.rerun_log import boxes_array, event_state, log_result, series_style
+from replay.rerun_log import event_state, log_result, series_style, xyxy_boxes
 from replay.stacks.cascade.wiring import FrameMetrics
 from stages.cascade.detect import CascadeDetections
 from stages.cascade.distance import DistanceResult
@@ -58,9 +58,8 @@ LABELLED_NEAREST = 4
 def _(result: CascadeDetections, rec: rr.RecordingStream, prefix: str) -> None:
     rec.log(
         f"{prefix}/boxes",
-        rr.Boxes2D(
-            array=boxes_array(result.boxes),
-            array_format=rr.Box2DFormat.XYXY,
+        xyxy_boxes(
+            result.boxes,
             labels=[f"{c} ({n})" for c, n in zip(result.cascade, result.neighbours, strict=True)],
             colors=[CASCADE_COLOURS.get(c, (255, 255, 255)) for c in result.cascade],
             radii=0.5,
@@ -75,9 +74,8 @@ def _(result: TrackingResult, rec: rr.RecordingStream, prefix: str) -> None:
     tracks = result.tracks
     rec.log(
         f"{prefix}/boxes",
-        rr.Boxes2D(
-            array=boxes_array([t.box for t in tracks]),
-            array_format=rr.Box2DFormat.XYXY,
+        xyxy_boxes(
+            [t.box for t in tracks],
             labels=[f"#{t.track_id} {t.state}" + (f" {t.n_tracked}" if t.n_tracked else "") for t in tracks],
             colors=[STATE_COLOURS[t.state] for t in tracks],
             radii=[1.0 if t.state == "detected" else 2.0 for t in tracks],
@@ -107,9 +105,8 @@ def _(result: DistanceResult, rec: rr.RecordingStream, prefix: str) -> None:
     nearest_ids = {id(x) for x in sorted(v, key=lambda x: x.Z)[:LABELLED_NEAREST]}
     rec.log(
         f"{prefix}/boxes",
-        rr.Boxes2D(
-            array=boxes_array([x.box for x in v]),
-            array_format=rr.Box2DFormat.XYXY,
+        xyxy_boxes(
+            [x.box for x in v],
             labels=[f"#{x.track_id} {x.Z:.1f} m" if id(x) in nearest_ids else "" for x in v],
             colors=[STATE_COLOURS[x.state] for x in v],
             radii=0.5,
@@ -137,9 +134,8 @@ def _(result: FrameMetrics, rec: rr.RecordingStream, prefix: str) -> None:
             rec.log(f"{prefix}/{name}", rr.Scalars(float(value)))
     rec.log(
         f"{prefix}/false_boxes",
-        rr.Boxes2D(
-            array=boxes_array(result.false_boxes),
-            array_format=rr.Box2DFormat.XYXY,
+        xyxy_boxes(
+            result.false_boxes,
             colors=FALSE_COLOUR,
             labels=["false"] * len(result.false_boxes),
             show_labels=False,
@@ -147,9 +143,8 @@ def _(result: FrameMetrics, rec: rr.RecordingStream, prefix: str) -> None:
     )
     rec.log(
         f"{prefix}/missed_boxes",
-        rr.Boxes2D(
-            array=boxes_array(result.missed_boxes),
-            array_format=rr.Box2DFormat.XYXY,
+        xyxy_boxes(
+            result.missed_boxes,
             colors=MISSED_COLOUR,
             labels=["missed"] * len(result.missed_boxes),
             show_labels=False,

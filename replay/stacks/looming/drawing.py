@@ -11,11 +11,11 @@ from replay.rerun_log import (
     INLIER_COLOUR,
     OUTLIER_COLOUR,
     WARNING_COLOURS,
-    boxes_array,
     encode_jpeg,
     event_state,
     log_result,
     series_style,
+    xyxy_boxes,
 )
 from stages.looming.lgmd import LGMDResult
 from stages.looming.motion import GlobalMotion
@@ -174,9 +174,8 @@ def _(result: Foreground, rec: rr.RecordingStream, prefix: str) -> None:
     rec.log(f"{prefix}/mask", rr.EncodedImage(contents=png.tobytes(), media_type="image/png"))
     rec.log(
         f"{prefix}/boxes",
-        rr.Boxes2D(
-            array=boxes_array(result.boxes),
-            array_format=rr.Box2DFormat.XYXY,
+        xyxy_boxes(
+            result.boxes,
             colors=FOREGROUND_COLOUR,
             radii=0.5,
         ),
@@ -187,9 +186,7 @@ def _(result: Foreground, rec: rr.RecordingStream, prefix: str) -> None:
 def _(result: Regions, rec: rr.RecordingStream, prefix: str) -> None:
     rec.log(
         f"{prefix}/boxes",
-        rr.Boxes2D(
-            array=boxes_array(result.boxes), array_format=rr.Box2DFormat.XYXY, colors=REGION_COLOUR, radii=1.0
-        ),
+        xyxy_boxes(result.boxes, colors=REGION_COLOUR, radii=1.0),
     )
     rec.log(
         f"{prefix}/centres",
@@ -202,9 +199,8 @@ def _(result: TrackingResult, rec: rr.RecordingStream, prefix: str) -> None:
     tracks = result.tracks
     rec.log(
         f"{prefix}/boxes",
-        rr.Boxes2D(
-            array=boxes_array([t.box for t in tracks]),
-            array_format=rr.Box2DFormat.XYXY,
+        xyxy_boxes(
+            [t.box for t in tracks],
             class_ids=[t.track_id for t in tracks],
             labels=[f"#{t.track_id} dir {t.direction:+.2f} slope {t.slope:+.2f}" for t in tracks],
             show_labels=False,
@@ -253,9 +249,8 @@ def _(result: CollisionWarning, rec: rr.RecordingStream, prefix: str) -> None:
     dangerous = [t for t in result.targets if t.reason]
     rec.log(
         f"{prefix}/boxes",
-        rr.Boxes2D(
-            array=boxes_array([t.box for t in dangerous]),
-            array_format=rr.Box2DFormat.XYXY,
+        xyxy_boxes(
+            [t.box for t in dangerous],
             colors=[WARNING_COLOURS[2 if t.track_id in result.warning_ids else 1] for t in dangerous],
             labels=[f"#{t.track_id} {t.reason} {t.dangerous_frames}f" for t in dangerous],
             radii=2.0,
