@@ -220,7 +220,12 @@ def run_recording(
     finally:
         seconds = time.perf_counter() - began
         rec.flush()
-        score = _log_run_markers(rec, output) if count else None
+        score = None
+        if count:
+            try:
+                score = _log_run_markers(rec, output)
+            except Exception as exc:  # scoring must never cost the run: the .rrd is still finished
+                print(f"replay: warning: {output}: markers not computed ({exc})", file=sys.stderr)
         if live is not None and live.mode == "serve-web" and not interrupted:
             _serve_until_interrupted(url)
         # Writes the footer: the .rrd is complete and readable, however the loop ended.
