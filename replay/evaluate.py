@@ -208,11 +208,8 @@ def write_plots(evaluation: Evaluation, directory: Path) -> list[Path]:
                 label="in-time window",
             )
             ax.axvline(tc, color="red", label="collision")
-        ax.set_xlabel("time (s)")
-        ax.set_ylabel("warning level")
-        ax.set_title(f"{name}: alarms against the truth")
-        ax.legend(loc="upper left", fontsize=8)
-        written.append(_save(fig, directory / f"{name}_alarms.png", plt))
+        path = directory / f"{name}_alarms.png"
+        written.append(_save(fig, ax, "warning level", f"{name}: alarms against the truth", path, plt))
         ttc = [i for i in run.variants if run.has_entity(f"/{i.name}/collision/ttc")]
         if ttc:
             fig, ax = plt.subplots(figsize=(9, 3.2))
@@ -221,11 +218,10 @@ def write_plots(evaluation: Evaluation, directory: Path) -> list[Path]:
             for track in _truth_tracks(run, "ttc"):
                 ax.plot(t, run.scalars(f"/ground_truth/ttc/{track}"), "k:", label=f"true TTC #{track}")
             ax.set_ylim(0, 10)
-            ax.set_xlabel("time (s)")
-            ax.set_ylabel("TTC (s)")
-            ax.set_title(f"{name}: TTC against the truth")
-            ax.legend(loc="upper right", fontsize=8)
-            written.append(_save(fig, directory / f"{name}_ttc.png", plt))
+            path = directory / f"{name}_ttc.png"
+            written.append(
+                _save(fig, ax, "TTC (s)", f"{name}: TTC against the truth", path, plt, "upper right")
+            )
         lgmd = [i for i in run.variants if run.has_entity(f"/{i.name}/lgmd/membrane_potential")]
         if lgmd:
             fig, ax = plt.subplots(figsize=(9, 3.2))
@@ -244,11 +240,9 @@ def write_plots(evaluation: Evaluation, directory: Path) -> list[Path]:
                 ax.axvline(
                     float(np.interp(score.collision_frame, run.frames, t)), color="red", label="collision"
                 )
-            ax.set_xlabel("time (s)")
-            ax.set_ylabel("membrane potential")
-            ax.set_title(f"{name}: LGMD membrane potential and threshold")
-            ax.legend(loc="upper left", fontsize=8)
-            written.append(_save(fig, directory / f"{name}_lgmd.png", plt))
+            path = directory / f"{name}_lgmd.png"
+            title = f"{name}: LGMD membrane potential and threshold"
+            written.append(_save(fig, ax, "membrane potential", title, path, plt))
     return written
 
 
@@ -258,7 +252,14 @@ def _truth_tracks(run: RunData, kind: str) -> list[str]:
     return sorted({c[len(prefix) :].split(":")[0] for c in frame.columns if c.startswith(prefix)})
 
 
-def _save(fig: object, path: Path, plt: object) -> Path:
+def _save(
+    fig: object, ax: object, ylabel: str, title: str, path: Path, plt: object, legend: str = "upper left"
+) -> Path:
+    """Label a plot over time, give it its legend, and write it."""
+    ax.set_xlabel("time (s)")  # type: ignore[attr-defined]
+    ax.set_ylabel(ylabel)  # type: ignore[attr-defined]
+    ax.set_title(title)  # type: ignore[attr-defined]
+    ax.legend(loc=legend, fontsize=8)  # type: ignore[attr-defined]
     fig.tight_layout()  # type: ignore[attr-defined]
     fig.savefig(path, dpi=100)  # type: ignore[attr-defined]
     plt.close(fig)  # type: ignore[attr-defined]
