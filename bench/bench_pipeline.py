@@ -87,7 +87,7 @@ def bench(recording_path: str | Path, variant_names: list[str], frame_count: int
             f"{median(times[v][stage]):14.3f}" if times[v][stage] else f"{'-':>14}" for v in names
         )
         print(f"  {stage:<28}{cells}")
-    totals = {v: sum(median(t) for t in times[v].values()) for v in names}
+    totals = {v: sum(median(t) for t in times[v].values() if t) for v in names}
     print(f"  {'all stages + their logging':<28}" + "".join(f"{totals[v]:14.3f}" for v in names))
     print(f"  {'stages fps':<28}" + "".join(f"{1e3 / max(totals[v], 1e-9):14.1f}" for v in names))
     base = totals[names[0]]

@@ -105,7 +105,8 @@ def test_main_job_replays_the_bundled_drive(tmp_path: Path) -> None:
 
 
 def test_2000_frame_drive_streams_in_bounded_memory(tmp_path: Path) -> None:
-    """Peak RSS of `replay run` on 2000 frames minus its peak on 50 frames of the same drive < 200 MB."""
+    """Peak RSS of `replay run` on 2000 frames minus its peak on 50 frames of the same drive < 200 MB.
+    One variant (the cheaper): the memory at stake is the reader's, the runner's and the logging's."""
     drive = tmp_path / "long.mcap"
     scenario = make_scenario("shaky", seed=5, n_frames=2000)
     assert write_synthetic_drive(scenario, drive) == 2000
@@ -114,7 +115,8 @@ def test_2000_frame_drive_streams_in_bounded_memory(tmp_path: Path) -> None:
         code = (
             "import resource, sys\n"
             "from replay.cli import main\n"
-            f"args = ['run', {str(drive)!r}, '-o', {str(tmp_path / 'x.rrd')!r}, '--frames', {frames!r}]\n"
+            f"args = ['run', {str(drive)!r}, '-o', {str(tmp_path / 'x.rrd')!r}, '--frames', {frames!r},"
+            " '--variant', 'original']\n"
             "status = main(args)\n"
             "print(resource.getrusage(resource.RUSAGE_SELF).ru_maxrss)\n"
             "sys.exit(status)\n"

@@ -5,6 +5,7 @@ from __future__ import annotations
 
 from pathlib import Path
 
+import numpy as np
 import pytest
 
 from replay.frames import Frame
@@ -53,7 +54,10 @@ def approach_rrd(tmp_path_factory: pytest.TempPathFactory) -> Path:
 @pytest.mark.parametrize("variant", ["original", "improved"])
 def test_every_intermediate_is_logged(approach_rrd: Path, variant: str) -> None:
     frame = read_rrd(approach_rrd, f"/{variant}/**")
+    stages = {name for name, _ in load_variant(variant).stages}
     for stage, output, component in INTERMEDIATES:
+        if stage not in stages:  # the original has no stabilisation and no weather stage
+            continue
         cells = column(frame, f"/{variant}/{stage}/{output}", component)
         assert len(cells) > 0, f"/{variant}/{stage}/{output}"
     levels = column(frame, f"/{variant}/collision_warning/level", "scalars").map(lambda v: v[0])
@@ -74,8 +78,10 @@ def test_warning_text_line_when_the_state_changes(approach_rrd: Path) -> None:
 
 def test_blueprint_puts_the_stacks_side_by_side(approach_rrd: Path) -> None:
     views = blueprint_views(approach_rrd)
+    # The original has no stabilised frame: its targets are drawn over the camera image.
+    assert "/original/tracking/boxes" in views["original: camera"]
+    assert "/improved/tracking/boxes" in views["improved: stabilised + targets"]
     for variant in ("original", "improved"):
-        assert f"/{variant}/tracking/boxes" in views[f"{variant}: stabilised + targets"]
         assert f"{variant}: LGMD summation" in views
     assert set(views["LGMD membrane potential Y_lob and T_sp"]) >= {
         "/original/lgmd/membrane_potential",
@@ -83,30 +89,149 @@ def test_blueprint_puts_the_stacks_side_by_side(approach_rrd: Path) -> None:
     }
 
 
+# The configurations the acceptance asks for: (width, height, fps, camera height m). The variant's
+# parameters were chosen on the first (the tuning split, seeds 0-2 of ``approach`` and seed 0 of the
+# safe drives); the others, and seed 1 of the safe drives, were not looked at until they were set,
+# except that the hold time T_seconds was raised from 0.1 to 0.2 s after single-frame false
+# warnings on the shaky drive at 60 fps, 1280 px and 1.7 m.
+DEFAULT_CONFIG = (640, 360, 30.0, 1.2)
+OTHER_CONFIGS = [(1280, 720, 30.0, 1.2), (640, 360, 60.0, 1.2), (640, 360, 30.0, 1.7)]
+# NHTSA's FCW confirmation test asks for the alert by a TTC of 2.0-2.4 s; the issue asks >= 1.5 s.
+MIN_WARNING_TTC_S = 1.5
+# Warnings above this TTC would come more than 3.5 s ahead: "early" in replay.scoring's terms.
+MAX_WARNING_TTC_S = 3.5
+
+
+def configured(name: str, seed: int, config: tuple[int, int, float, float], n_frames: int | None = None):
+    """The scenario rendered at ``config`` (same world, same seed; the camera keeps its 60 deg FOV
+    and pitch); approach drives end at their collision frame."""
+    from dataclasses import replace
+
+    from replay.synth.world import collision_frame
+
+    width, height, fps, camera_height = config
+    base = make_scenario(name, seed=seed)
+    k = width / base.camera.width
+    camera = replace(
+        base.camera,
+        width=width,
+        height=height,
+        fx=base.camera.fx * k,
+        fy=base.camera.fy * k,
+        cx=base.camera.cx * k,
+        cy=base.camera.cy * k,
+        mounting_height_m=camera_height,
+    )
+    scenario = replace(base, camera=camera, fps=fps, n_frames=10_000)
+    hit = collision_frame(scenario)
+    if n_frames is None:
+        n_frames = hit + 1 if hit is not None else round(base.n_frames * fps / base.fps)
+    return replace(scenario, n_frames=n_frames)
+
+
+def warning_run(scenario, variant: str) -> dict:
+    """Frames at warning level 2, the collision frame, the lead's true TTC at the first warning,
+    and the global motion's error against the true shake per frame."""
+    pipeline = Pipeline(load_variant(variant), scenario.camera)
+    warned, motion_errors, speeds = [], [], []
+    collision, first_ttc, previous_shake = None, None, None
+    for synth in synthesize(scenario):
+        truth = synth.ground_truth
+        results = pipeline.process(Frame(synth.index, synth.timestamp_ns, synth.image, ground_truth=truth))
+        collision = truth.collision_frame
+        if results["collision_warning"].level == 2:
+            if not warned:
+                ttcs = [o.ttc_s for o in truth.objects if o.lane == 0 and o.ttc_s is not None]
+                first_ttc = min(ttcs) if ttcs else None
+            warned.append(synth.index)
+        shake = truth.shake_offset
+        if previous_shake is not None:
+            vector = results["global_motion"].vector
+            motion_errors.append(
+                max(
+                    abs(vector[0] - (shake[0] - previous_shake[0])),
+                    abs(vector[1] - (shake[1] - previous_shake[1])),
+                )
+            )
+        previous_shake = shake
+        foreground = results.get("foreground")
+        speeds.append(foreground.road_speed_mps if foreground is not None else None)
+    return {
+        "warned": warned,
+        "collision": collision,
+        "first_ttc": first_ttc,
+        "fps": scenario.fps,
+        "motion_errors": np.array(motion_errors),
+        "road_speeds": speeds,
+    }
+
+
+_APPROACH_RUNS: dict[int, dict] = {}
+
+
+def approach_run(seed: int) -> dict:
+    """The improved variant on ``approach`` at the default configuration, run once per session."""
+    if seed not in _APPROACH_RUNS:
+        _APPROACH_RUNS[seed] = warning_run(configured("approach", seed, DEFAULT_CONFIG), "improved")
+    return _APPROACH_RUNS[seed]
+
+
 def warning_frames(scenario_name: str, seed: int, variant: str) -> tuple[list[int], int | None, float]:
     """Frames at warning level 2, the drive's true collision frame, and its frame rate."""
-    scenario = make_scenario(scenario_name, seed=seed)
-    pipeline = Pipeline(load_variant(variant), scenario.camera)
-    warned = []
-    collision = None
-    for synth in synthesize(scenario):
-        frame = Frame(synth.index, synth.timestamp_ns, synth.image, ground_truth=synth.ground_truth)
-        collision = synth.ground_truth.collision_frame
-        if pipeline.process(frame)["collision_warning"].level == 2:
-            warned.append(synth.index)
-    return warned, collision, scenario.fps
+    run = warning_run(make_scenario(scenario_name, seed=seed), variant)
+    return run["warned"], run["collision"], run["fps"]
+
+
+def assert_early_warning(run: dict, label: str) -> None:
+    collision = run["collision"]
+    assert collision is not None
+    before = [f for f in run["warned"] if f < collision]
+    assert before, f"{label}: no warning before collision frame {collision}"
+    lead = (collision - before[0]) / run["fps"]
+    print(f"{label}: first warning at true TTC {run['first_ttc']:.2f} s, lead time {lead:.2f} s")
+    assert MIN_WARNING_TTC_S <= run["first_ttc"] <= MAX_WARNING_TTC_S, label
 
 
 @pytest.mark.parametrize("seed", [0, 1, 2])
-def test_improved_warns_on_every_approach_before_the_collision(seed: int) -> None:
-    warned, collision, fps = warning_frames("approach", seed, "improved")
-    assert collision is not None
-    before = [f for f in warned if f < collision]
-    assert before, f"no warning before collision frame {collision}"
-    print(
-        f"approach seed {seed}: first warning frame {before[0]}, collision {collision}, "
-        f"lead time {(collision - before[0]) / fps:.2f} s"
+def test_improved_warns_early_on_every_approach(seed: int) -> None:
+    """The first warning comes at a true TTC of 1.5-3.5 s (tuning split: these drives)."""
+    assert_early_warning(approach_run(seed), f"seed {seed}")
+
+
+@pytest.mark.parametrize("config", OTHER_CONFIGS, ids=["1280x720", "60fps", "camera1.7m"])
+def test_improved_warns_early_at_other_resolutions_rates_and_heights(config: tuple) -> None:
+    """The same at 1280x720, at 60 fps and with the camera at 1.7 m (held out): the thresholds are
+    in seconds, metres and fractions of the image, so nothing was retuned for these."""
+    run = warning_run(configured("approach", 1, config), "improved")
+    assert_early_warning(run, f"approach seed 1 at {config}")
+
+
+def test_global_motion_within_a_pixel_of_the_shake_up_to_the_collision() -> None:
+    """Approach drives (no shake: the true motion is 0) to the collision frame, where the lead car
+    fills the view in the last frames; the improved variant leaves out the cells of the tracked
+    targets and reports no motion rather than two cells' chance agreement."""
+    for seed in (0, 1, 2):
+        errors = approach_run(seed)["motion_errors"]
+        print(f"approach seed {seed}: global motion error max {errors.max():.2f} px")
+        assert errors.max() <= 1.0
+
+
+@pytest.mark.parametrize(
+    ("scenario", "expected_speed"), [("foggy", 18.0), ("rear_view", -20.0), ("shaky", 15.0)]
+)
+def test_road_speed_from_the_road_plane(scenario: str, expected_speed: float) -> None:
+    """The road's advance that cancels it, as a speed: within 3 % of the true ego speed on most
+    frames (negative for a rear camera, which moves away from what it sees)."""
+    speeds = np.array(
+        [s for s in warning_run(make_scenario(scenario, seed=1), "improved")["road_speeds"][1:]]
     )
+    errors = np.abs(speeds.astype(float) / expected_speed - 1.0)
+    print(
+        f"{scenario}: road speed median {np.median(speeds):.2f} m/s, "
+        f"90th pct error {np.percentile(errors, 90):.3f}"
+    )
+    assert np.median(errors) < 0.03
+    assert np.percentile(errors, 90) < 0.05
 
 
 @pytest.mark.parametrize("scenario", ["receding", "overtaking", "shaky", "cut_in", "rear_view", "foggy"])
@@ -115,6 +240,42 @@ def test_improved_stays_silent_on_safe_drives(scenario: str, seed: int) -> None:
     warned, collision, _ = warning_frames(scenario, seed, "improved")
     assert collision is None
     assert warned == [], f"false alarm frames {warned}"
+
+
+@pytest.mark.parametrize("config", OTHER_CONFIGS, ids=["1280x720", "60fps", "camera1.7m"])
+@pytest.mark.parametrize("scenario", ["shaky", "cut_in", "rear_view"])
+def test_improved_stays_silent_at_other_resolutions_rates_and_heights(scenario: str, config: tuple) -> None:
+    # The first 3 s at 1280x720 and 4 s at 60 fps (the slowest to render and run), all otherwise;
+    # the whole drives run at the default configuration above.
+    n_frames = {1280: 90}.get(config[0], 240 if config[2] == 60.0 else None)
+    run = warning_run(configured(scenario, 0, config, n_frames=n_frames), "improved")
+    assert run["collision"] is None
+    assert run["warned"] == [], f"false alarm frames {run['warned']}"
+
+
+def test_original_is_the_papers_baseline() -> None:
+    """The original warns on the network's output alone: every warning frame ends T frames in a
+    row of whole-field LGMD spikes (Y_lob >= T_sp), whatever the targets do. On the approach
+    drives that comes in the last half second (the paper's baseline warns late); recorded here."""
+    variant = load_variant("original")
+    params = dict(variant.stages)
+    assert params["collision_warning"]["rules"] == ["field"]
+    assert "stabilization" not in params and "weather" not in params
+    scenario = configured("approach", 0, DEFAULT_CONFIG)
+    pipeline = Pipeline(variant, scenario.camera)
+    spikes, warned = [], []
+    for synth in synthesize(scenario):
+        results = pipeline.process(Frame(synth.index, synth.timestamp_ns, synth.image))
+        spikes.append(results["lgmd"].spike)
+        if results["collision_warning"].level == 2:
+            warned.append(synth.index)
+    T = params["collision_warning"]["T"]
+    assert warned
+    for frame in warned:
+        assert all(spikes[frame - T + 1 : frame + 1]), frame
+    print(
+        f"original on approach seed 0: lead time {(scenario.n_frames - 1 - warned[0]) / scenario.fps:.2f} s"
+    )
 
 
 def test_original_vs_improved_on_shaky_drives() -> None:

@@ -9,6 +9,8 @@ default 3 x 3 erosion and 5 x 5 dilation a solid changed rectangle at least 3 px
 
 from __future__ import annotations
 
+from dataclasses import replace
+
 import cv2
 import numpy as np
 import pytest
@@ -226,3 +228,11 @@ def test_fragments_of_one_drawn_object_merge_with_the_default_sigma() -> None:
     by_x = regions.boxes[np.argsort(regions.boxes[:, 0])]
     np.testing.assert_array_equal(by_x[0], _grown((60, 80, 110, 100)))
     np.testing.assert_array_equal(by_x[1], _grown(other[0]))
+
+
+def test_foreground_sizes_scale_with_the_image_width() -> None:
+    params = ForegroundParams(erode_size=3, dilate_size=5, min_area=50, reference_width=640)
+    wide = params.at_width(1280)
+    assert (wide.erode_size, wide.dilate_size, wide.min_area) == (7, 11, 200)
+    assert params.at_width(640) == replace(params, reference_width=0.0)
+    assert ForegroundParams(min_area=50).at_width(1280).min_area == 50

@@ -241,3 +241,23 @@ def test_chain_from_frames_to_tracks_on_an_approaching_object() -> None:
     assert track.direction == pytest.approx(1.0)
     assert track.slope == pytest.approx(6.0)
     assert _warns(track)
+
+
+@pytest.mark.parametrize("fps", [30.0, 60.0])
+def test_expansion_rate_is_one_over_ttc(fps: float) -> None:
+    """A 1.8 m wide target closing at 8 m/s from 30 m (f = 554 px): its width grows as 1/Z, so
+    growth over width per second is 1/TTC; the same whatever the frame rate."""
+    tracker = TargetTracker(TrackerParams(fit_window_s=0.33))
+    for i in range(int(fps)):
+        t = i / fps
+        distance = 30.0 - 8.0 * t
+        half = 554.0 * 0.9 / distance
+        result = tracker.update(np.array([[320 - half, 150.0, 320 + half, 150.0 + half]]), time_s=t)
+    ttc_mid_window = (30.0 - 8.0 * (1.0 - 0.33 / 2)) / 8.0
+    assert result.tracks[0].expansion_rate == pytest.approx(1 / ttc_mid_window, rel=0.05)
+
+
+def test_pixel_parameters_scale_with_the_image_width() -> None:
+    params = TrackerParams(match_distance=40.0, reference_width=640)
+    assert params.at_width(1280).match_distance == pytest.approx(80.0)
+    assert TrackerParams(match_distance=40.0).at_width(1280).match_distance == 40.0

@@ -5,7 +5,7 @@ from __future__ import annotations
 import numpy as np
 import pytest
 
-from stages.looming.tracking import Track, edge_cues
+from stages.looming.tracking import Track, edge_cues, expansion_rate
 from stages.looming.warning import CollisionWarner, CollisionWarningParams, target_potential
 
 WIDTH = 640
@@ -116,3 +116,115 @@ def test_the_count_follows_a_target_whose_track_id_changes() -> None:
     assert result.level == 2 and result.warning_ids == (2,)
     elsewhere = track(3, [40.0] * 3, centre_x=560.0)  # a new target elsewhere starts from zero
     assert w.update((elsewhere,), {3: 0.9}, ffi=0.0, T_ffi=10.0).level == 1
+
+
+def timed_track(track_id: int, box_at, times: np.ndarray) -> Track:
+    """A track whose box at time t is ``box_at(t)`` (x0, y0, x1, y1), observed at ``times``."""
+    boxes = np.array([box_at(t) for t in times], dtype=np.float64)
+    centres = np.column_stack([(boxes[:, 0] + boxes[:, 2]) / 2, (boxes[:, 1] + boxes[:, 3]) / 2])
+    sizes = np.column_stack([boxes[:, 2] - boxes[:, 0], boxes[:, 3] - boxes[:, 1]])
+    frames = np.arange(len(times))
+    direction, slope = edge_cues(frames[-10:], centres[-10:], sizes[-10:])
+    recent = times > times[-1] - 0.33
+    rate = expansion_rate(times[recent], sizes[recent, 0])
+    return Track(
+        track_id,
+        tuple(boxes[-1]),
+        tuple(centres[-1]),
+        (0.0, 0.0),
+        len(times),
+        0,
+        centres,
+        sizes,
+        frames,
+        direction,
+        slope,
+        rate,
+        times,
+    )
+
+
+def car_box(
+    distance_m: float,
+    lateral_m: float = 0.0,
+    camera_height: float = 1.2,
+    focal: float = 554.0,
+    horizon: float = HORIZON,
+    width_m: float = 1.8,
+    height_m: float = 1.5,
+) -> tuple[float, ...]:
+    """The image box of a car (its rear face) standing on a flat road."""
+    bottom = horizon + focal * camera_height / distance_m
+    top = horizon + focal * (camera_height - height_m) / distance_m
+    centre = WIDTH / 2 + focal * lateral_m / distance_m
+    half = focal * width_m / 2 / distance_m
+    return (centre - half, top, centre + half, bottom)
+
+
+def test_the_ground_gate_is_right_for_any_camera_height() -> None:
+    """A 1.5 m car 5 m ahead of a camera 1.7 m up has its roof 22 px below the horizon: the
+    horizon test drops it, the ground test (it stands on the road, whatever its height) keeps it;
+    a box wholly above the horizon (a sign) is dropped by both."""
+    box = car_box(5.0, camera_height=1.7)
+    assert box[1] > HORIZON + 20
+    target = timed_track(1, lambda t: box, np.arange(3) / 30)
+    horizon_gate = CollisionWarner(CollisionWarningParams(), HORIZON, WIDTH, camera_height_m=1.7)
+    ground_gate = CollisionWarner(CollisionWarningParams(gate="ground"), HORIZON, WIDTH, camera_height_m=1.7)
+    assert not horizon_gate._in_gate(target) and ground_gate._in_gate(target)
+    sign = timed_track(2, lambda t: (300.0, 40.0, 340.0, 100.0), np.arange(3) / 30)
+    assert not ground_gate._in_gate(sign)
+
+
+@pytest.mark.parametrize("fps", [30.0, 60.0])
+@pytest.mark.parametrize("camera_height", [1.2, 1.7])
+def test_scale_free_motion_rule_warns_by_ttc_at_any_rate_and_height(fps: float, camera_height: float) -> None:
+    """A car closing at 10 m/s from 40 m: the scale-free rule (growth over width per second
+    > 1/3 s, the bottom closing as fast, the box in the ego corridor) warns once the TTC is under
+    3 s plus the 1/3 s fit and the 0.2 s hold, at 30 and 60 fps and either camera height; the same
+    car 3.5 m to the side (the next lane) never."""
+    params = CollisionWarningParams(
+        gate="ground",
+        expansion_min=1 / 3,
+        contact_check=True,
+        path_half_width_m=1.0,
+        T_seconds=0.2,
+        min_age_s=0.33,
+        significance=2.0,
+    )
+    for lateral, should_warn in ((0.0, True), (3.5, False)):
+        w = CollisionWarner(params, HORIZON, WIDTH, camera_height_m=camera_height)
+        first = None
+        for i in range(int(3.6 * fps)):
+            times = np.arange(i + 1) / fps
+            box_at = lambda t, lat=lateral: car_box(40.0 - 10.0 * t, lat, camera_height)  # noqa: E731
+            target = timed_track(1, box_at, times[-int(fps) :])
+            if w.update((target,), {}, ffi=0.0, T_ffi=10.0, time_s=times[-1]).level == 2 and first is None:
+                first = times[-1]
+        if should_warn:
+            assert first is not None
+            ttc = (40.0 - 10.0 * first) / 10.0
+            assert 2.3 <= ttc <= 3.0, ttc
+        else:
+            assert first is None
+
+
+def test_field_rule_is_the_networks_output_alone() -> None:
+    """The paper's baseline: T frames in a row of whole-field spikes warn, with or without targets."""
+    w = warner(rules=("field",), T=3)
+    levels = [w.update((), {}, ffi=0.0, T_ffi=10.0, field_spike=s).level for s in (1, 1, 1, 1, 0, 1)]
+    assert levels == [1, 1, 2, 2, 0, 1]
+
+
+def test_adaptive_sigma_A_settles_near_the_papers_value_and_holds_while_dangerous() -> None:
+    """From T_sp (0.78) towards the quiet membrane potential (1/2) plus 0.1: 0.6 after a few time
+    constants, as the paper reports sigma_A settling near 0.6; a dangerous target holds it."""
+    w = warner(sigma_A_rule="adaptive", sigma_A_tau_s=1.0)
+    for i in range(300):
+        result = w.update((), {}, ffi=0.0, T_ffi=10.0, time_s=i / 30, membrane_potential=0.5)
+    assert result.sigma_A == pytest.approx(0.6, abs=0.01)
+    still = track(7, [80.0] * 3)
+    held = [
+        w.update((still,), {7: 0.9}, 0.0, 10.0, time_s=10 + i / 30, membrane_potential=0.9).sigma_A
+        for i in range(30)
+    ]
+    assert max(held) == pytest.approx(min(held))

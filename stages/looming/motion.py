@@ -46,6 +46,10 @@ class GlobalMotionParams:
     search_range: int = 12  # m: largest shift tried, pixels
     sigma_h: float = 1.0  # outlier threshold on max(|e_x|, |e_y|), pixels; inf = keep all
     consensus: str = "mode"  # formula 2's first centre: "mean" (the paper) or "mode" (ours, see docs)
+    exclude_targets: bool = False  # leave out cells the last frame's tracked targets cover (ours)
+    # Formula 2 needs a consensus: with fewer inlier cells than this the frame's motion is unknown
+    # (invalid, and the stabiliser holds) rather than one cell's say (ours; 1 = the paper).
+    min_support: int = 1
 
     def __post_init__(self) -> None:
         side = math.isqrt(self.r)
@@ -153,6 +157,17 @@ def combine_cell_vectors(
     return (float(mean[0]), float(mean[1])), (float(final[0]), float(final[1])), inliers
 
 
+def covered_cells(cells: np.ndarray, boxes: np.ndarray, fraction: float = 0.25) -> np.ndarray:
+    """(n,) bool: cells whose area is at least ``fraction`` covered by one of ``boxes``."""
+    c = cells.astype(np.float64)[:, None, :]
+    b = boxes[None, :, :]
+    overlap = np.clip(np.minimum(c[..., 2], b[..., 2]) - np.maximum(c[..., 0], b[..., 0]), 0, None) * np.clip(
+        np.minimum(c[..., 3], b[..., 3]) - np.maximum(c[..., 1], b[..., 1]), 0, None
+    )
+    area = (c[..., 2] - c[..., 0]) * (c[..., 3] - c[..., 1])
+    return np.any(overlap >= fraction * area, axis=1)
+
+
 class GlobalMotionEstimator:
     """Stateful over a drive: keeps the previous frame's projection curves."""
 
@@ -164,8 +179,13 @@ class GlobalMotionEstimator:
     def reset(self) -> None:
         self._previous = None
 
-    def update(self, gray: np.ndarray) -> GlobalMotion:
-        """Motion of ``gray`` (HxW, any numeric type) relative to the previous call's frame."""
+    def update(self, gray: np.ndarray, exclude: np.ndarray | None = None) -> GlobalMotion:
+        """Motion of ``gray`` (HxW, any numeric type) relative to the previous call's frame.
+
+        ``exclude``: boxes (n, 4) x0, y0, x1, y1 of objects that move on their own (the tracked
+        targets); a cell a quarter or more covered by one does not vote (ours: a vehicle close
+        enough to fill the cells drags formula 2's consensus with its looming, ~10 px per frame
+        on the rendered approach drives in the last second)."""
         if gray.ndim != 2:
             raise ValueError(f"expected a single-channel image, got shape {gray.shape}")
         height, width = gray.shape
@@ -188,7 +208,21 @@ class GlobalMotionEstimator:
             vectors[i, 0], valid_x = match_projection(prev_cols, cur_cols, self.params.search_range)
             vectors[i, 1], valid_y = match_projection(prev_rows, cur_rows, self.params.search_range)
             valid[i] = valid_x and valid_y
+        support = self.params.min_support
         mean, final, inliers = combine_cell_vectors(
             vectors, self.params.sigma_h, self.params.consensus, valid
         )
+        if exclude is not None and len(exclude):
+            # Without the targets' cells, if that still leaves a consensus (else without the cells
+            # they cover mostly): the targets' boxes come from the frame difference and can cover
+            # most of the frame on a rough road.
+            boxes = np.asarray(exclude, dtype=np.float64).reshape(-1, 4)
+            for fraction in (0.25, 0.75):
+                free = valid & ~covered_cells(cells, boxes, fraction)
+                found = combine_cell_vectors(vectors, self.params.sigma_h, self.params.consensus, free)
+                if int(found[2].sum()) >= support:
+                    mean, final, inliers = found
+                    break
+        if support > 1 and int(inliers.sum()) < support:
+            return GlobalMotion(cells, vectors, inliers, mean, (0.0, 0.0), valid=False)
         return GlobalMotion(cells, vectors, inliers, mean, final, valid=True)

@@ -45,12 +45,16 @@ Where the paper is vague we chose:
 A known limit of the method: the erosion removes any change thinner than ``erode_size``, so an
 edge moving less than 3 px per frame (defaults) against a plain background is not seen at all, and a
 uniform object translating sideways shows only its leading and trailing strips, one box each,
-``width - shift`` apart; only a ``sigma`` that large joins them.
+``width - shift`` apart; only a ``sigma`` that large joins them. On the rendered approach drives
+the two-frame difference covers none of the lead car's box while its TTC is 1.4 s or more, so the
+"improved" variant differences against the frame ``baseline_s`` back instead, warped by the road
+plane's motion (``road_plane``; ``stages.looming.road``), which the wiring does before calling
+``extract_foreground``.
 """
 
 from __future__ import annotations
 
-from dataclasses import dataclass
+from dataclasses import dataclass, replace
 
 import cv2
 import numpy as np
@@ -75,6 +79,36 @@ class ForegroundParams:
     # as 25-35 px; 50 drops it while keeping a 20 px wide, 3 px tall edge fragment, which is what a
     # car (1.8 m) at 75 m is on the 960x540 clip (f ~ 830 px).
     min_area: int = 50
+    # Seconds between the two frames differenced (ours; 0 = consecutive frames, as the paper). A
+    # car closing at TTC 2 s moves its edges by under 0.5 px per frame at 640 px and 30 fps, which
+    # the erosion removes whole; differencing against the frame ~0.2 s back moves them by 3-4 px
+    # (the variant file says how it was chosen).
+    baseline_s: float = 0.0
+    # The pixel sizes above are meant at this image width (ours; 0 = pixels as given): kernels
+    # scale with the width, min_area with its square, so a 1280 px frame is judged as a 640 px one.
+    reference_width: float = 0.0
+    # Difference against the earlier frame warped by the road plane's motion (ours, see
+    # ``stages.looming.road``), so the road cancels and what stands on it remains.
+    road_plane: bool = False
+    max_speed_mps: float = 50.0  # bounds the search of the road's advance between the two frames
+
+    def at_width(self, width: int) -> ForegroundParams:
+        """These parameters for frames ``width`` px wide."""
+        if not self.reference_width:
+            return self
+        k = width / self.reference_width
+
+        def odd(size: int) -> int:  # kernels stay odd so they are centred (even sizes round up)
+            scaled = max(1, round(size * k))
+            return size if size <= 1 else scaled + (1 - scaled % 2)
+
+        return replace(
+            self,
+            erode_size=odd(self.erode_size),
+            dilate_size=odd(self.dilate_size),
+            min_area=round(self.min_area * k * k),
+            reference_width=0.0,
+        )
 
     def __post_init__(self) -> None:
         if not 0 <= self.threshold <= 255:
@@ -83,6 +117,10 @@ class ForegroundParams:
             raise ValueError(f"kernel sizes must be >= 0, got {self.erode_size}, {self.dilate_size}")
         if self.min_area < 0:
             raise ValueError(f"min_area must be >= 0, got {self.min_area}")
+        if self.baseline_s < 0 or self.reference_width < 0:
+            raise ValueError(
+                f"baseline_s and reference_width must be >= 0, got {self.baseline_s}, {self.reference_width}"
+            )
 
 
 @dataclass(frozen=True)
@@ -93,6 +131,8 @@ class Foreground:
     mask: np.ndarray  # (H, W) bool, the kept components after erosion and dilation
     boxes: np.ndarray  # (n, 4) float64, x0, y0, x1, y1 of each kept component (exclusive ends)
     areas: np.ndarray  # (n,) int64, pixel count of each component (not its box area)
+    # With road-plane compensation: the camera's speed the road's advance implies (m/s).
+    road_speed_mps: float | None = None
 
 
 def _kernel(size: int) -> np.ndarray | None:
@@ -168,10 +208,19 @@ class RegionSynthesisParams:
     # apart side to side (3.66 m lane, 1.8 m cars), ~20 px at 80 m. 15 px joins the first and
     # keeps the second apart out to about 100 m. Scale it with the image width for other sizes.
     sigma: float = 15.0
+    reference_width: float = 0.0  # sigma is meant at this image width (ours; 0 = pixels as given)
 
     def __post_init__(self) -> None:
-        if self.sigma < 0:
-            raise ValueError(f"sigma must be >= 0, got {self.sigma}")
+        if self.sigma < 0 or self.reference_width < 0:
+            raise ValueError(
+                f"sigma and reference_width must be >= 0, got {self.sigma}, {self.reference_width}"
+            )
+
+    def at_width(self, width: int) -> RegionSynthesisParams:
+        """These parameters for frames ``width`` px wide."""
+        if not self.reference_width:
+            return self
+        return replace(self, sigma=self.sigma * width / self.reference_width, reference_width=0.0)
 
 
 @dataclass(frozen=True)

@@ -54,7 +54,7 @@ Where the paper is vague we chose:
 from __future__ import annotations
 
 from collections import deque
-from dataclasses import dataclass, field
+from dataclasses import dataclass, field, replace
 
 import numpy as np
 from scipy.optimize import linear_sum_assignment
@@ -81,6 +81,12 @@ class TrackerParams:
     # so 1-2 px of jitter stays well under the warning's 0.5 px/frame; and 1/3 s at 30 fps is short
     # next to the ~2 s of warning an approach needs, so the fit follows the approach's speed-up.
     fit_window: int = 10
+    # Seconds (ours; 0 = use ``fit_window`` frames). The same 1/3 s at any frame rate: at 60 fps
+    # ten frames are 1/6 s, and the width trend of a slowly closing car drowns in box jitter.
+    fit_window_s: float = 0.0
+    # Pixels of ``match_distance`` are meant at this image width (ours; 0 = pixels as given). The
+    # distances above were set on 960 px wide frames; a 1920 px frame needs twice them.
+    reference_width: float = 0.0
 
     def __post_init__(self) -> None:
         if self.match_distance <= 0:
@@ -91,6 +97,19 @@ class TrackerParams:
             raise ValueError(f"fit_window must be >= {_MIN_FIT_POINTS}, got {self.fit_window}")
         if self.history < self.fit_window:
             raise ValueError(f"history ({self.history}) must be >= fit_window ({self.fit_window})")
+        if self.fit_window_s < 0 or self.reference_width < 0:
+            raise ValueError(
+                f"fit_window_s and reference_width must be >= 0, got {self.fit_window_s}, "
+                f"{self.reference_width}"
+            )
+
+    def at_width(self, width: int) -> TrackerParams:
+        """These parameters for frames ``width`` px wide (pixel lengths scaled from reference_width)."""
+        if not self.reference_width:
+            return self
+        return replace(
+            self, match_distance=self.match_distance * width / self.reference_width, reference_width=0.0
+        )
 
 
 @dataclass(frozen=True)
@@ -108,6 +127,10 @@ class Track:
     frames: np.ndarray  # (k,) int64, the frame number of each observation
     direction: float  # horizontal direction of the edges' motion in [-1, 1] (module docstring)
     slope: float  # growth of the box width, pixels per frame (module docstring)
+    # Growth of the box width relative to the width, per second (ours): 1 / TTC for a rigid target
+    # closing at a constant speed, whatever the resolution and frame rate. 0 without times.
+    expansion_rate: float = 0.0
+    times: np.ndarray | None = None  # (k,) seconds of each observation, when the caller gave them
 
 
 @dataclass(frozen=True)
@@ -125,7 +148,7 @@ class _TrackState:
     last_frame: int  # frame of the last observation
     box: np.ndarray  # last observed box
     velocity: np.ndarray = field(default_factory=lambda: np.zeros(2))
-    observations: deque[tuple[int, float, float, float, float]] = field(default_factory=deque)
+    observations: deque[tuple[int, float, float, float, float, float]] = field(default_factory=deque)
 
     def centre(self) -> np.ndarray:
         return np.array([(self.box[0] + self.box[2]) / 2, (self.box[1] + self.box[3]) / 2])
@@ -158,6 +181,14 @@ def edge_cues(frames: np.ndarray, centres: np.ndarray, sizes: np.ndarray) -> tup
     return float(direction), float(slope)
 
 
+def expansion_rate(times: np.ndarray, widths: np.ndarray) -> float:
+    """Least-squares growth of the width per second over the mean width (1/s); 0 under three points."""
+    if len(times) < _MIN_FIT_POINTS or np.ptp(times) <= 0:
+        return 0.0
+    mean_width = float(np.mean(widths))
+    return _ls_slope(times.astype(np.float64), widths) / mean_width if mean_width > 0 else 0.0
+
+
 def _read_only(array: np.ndarray) -> np.ndarray:
     array.flags.writeable = False
     return array
@@ -181,6 +212,8 @@ class TargetTracker:
         self._tracks: list[_TrackState] = []
         self._next_id = 1
         self._frame = -1
+        self._time = 0.0
+        self._timed = False
 
     def _inside(self, point: np.ndarray) -> bool:
         if self.image_size is None:
@@ -199,12 +232,15 @@ class TargetTracker:
         rows, cols = linear_sum_assignment(np.where(allowed, distance, prohibitive))
         return [(int(r), int(c)) for r, c in zip(rows, cols, strict=True) if allowed[r, c]]
 
-    def update(self, boxes: np.ndarray) -> TrackingResult:
-        """Advance one frame with this frame's target boxes (n, 4) x0, y0, x1, y1."""
+    def update(self, boxes: np.ndarray, time_s: float | None = None) -> TrackingResult:
+        """Advance one frame with this frame's target boxes (n, 4) x0, y0, x1, y1; ``time_s``, the
+        frame's time in seconds, gives the tracks their expansion rates (per second)."""
         boxes = np.asarray(boxes, dtype=np.float64).reshape(-1, 4)
         p = self.params
         self._frame += 1
         frame = self._frame
+        self._time = float(frame) if time_s is None else float(time_s)
+        self._timed = time_s is not None
 
         predicted = np.array([t.predicted_centre(frame) for t in self._tracks]).reshape(-1, 2)
         matches = self._match(predicted, _centres(boxes))
@@ -251,7 +287,9 @@ class TargetTracker:
 
     def _observe(self, track: _TrackState) -> None:
         x0, y0, x1, y1 = (float(v) for v in track.box)
-        track.observations.append((track.last_frame, (x0 + x1) / 2, (y0 + y1) / 2, x1 - x0, y1 - y0))
+        track.observations.append(
+            (track.last_frame, (x0 + x1) / 2, (y0 + y1) / 2, x1 - x0, y1 - y0, self._time)
+        )
         # Keep the observations of the last ``history`` frames (frame numbers, not entries: a
         # coasting gap uses up history).
         while track.observations[0][0] <= track.last_frame - self.params.history:
@@ -259,11 +297,15 @@ class TargetTracker:
 
     def _snapshot(self, track: _TrackState) -> Track:
         frame = self._frame
-        obs = np.array(track.observations, dtype=np.float64).reshape(-1, 5)
+        obs = np.array(track.observations, dtype=np.float64).reshape(-1, 6)
         frames = obs[:, 0].astype(np.int64)
-        centres, sizes = obs[:, 1:3], obs[:, 3:5]
-        recent = frames > frame - self.params.fit_window
+        centres, sizes, times = obs[:, 1:3], obs[:, 3:5], obs[:, 5]
+        if self.params.fit_window_s > 0 and self._timed:
+            recent = times > self._time - self.params.fit_window_s
+        else:
+            recent = frames > frame - self.params.fit_window
         direction, slope = edge_cues(frames[recent], centres[recent], sizes[recent])
+        rate = expansion_rate(times[recent], sizes[recent, 0]) if self._timed else 0.0
         shift = track.velocity * (frame - track.last_frame)  # zero when matched in this frame
         box = track.box + np.concatenate([shift, shift])
         return Track(
@@ -278,4 +320,6 @@ class TargetTracker:
             frames=_read_only(frames),
             direction=direction,
             slope=slope,
+            expansion_rate=rate,
+            times=_read_only(times.copy()) if self._timed else None,
         )

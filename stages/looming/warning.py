@@ -45,13 +45,42 @@ Where the paper is vague or, we think, wrong:
   least-squares trend over the last ``min_age`` frames to be ``significance`` (3) standard errors
   above zero: a trend, not jitter.
 - sigma_A's base is the network's own spike threshold T_sp (0.78, from the reference).
+
+The rules and units the variants choose between (``rules``, ``gate``, ``sigma_A_rule``, and the
+per-second and metric forms of the thresholds):
+
+- "field" (``original``, the paper's baseline): the whole field's membrane potential Y_lob
+  against T_sp, T frames in a row; no targets, no direction ("cannot detect the motion
+  direction", the paper says of it).
+- "network" and "motion" (``improved``): Fig. 6's two branches per target.
+- units: the paper's thresholds are pixels and frames, so at 1280x720 or 60 fps the same drive
+  warns at other times (at 60 fps one rendered approach never warned). ``expansion_min`` is the
+  slope test made scale-free, the width's growth over the width per second, which is 1 / TTC for
+  a rigid target closing at a constant speed; ``T_seconds`` and ``min_age_s`` are the frame
+  counts as times; ``reference_width`` scales the pixel margins.
+- gate "ground" (``improved``): the box's bottom, its ground contact, must be below the horizon.
+  The "horizon" gate above asks the roof to be above the horizon, which holds only for vehicles
+  taller than the camera is high: with the camera at 1.7 m a 1.5 m car's roof is 22 px below the
+  horizon at 5 m, and SUV, van and truck dashcams went silent.
+- in-path (``path_half_width_m``, ``improved``): the box must overlap the ego vehicle's corridor at
+  the road distance of its bottom row, in place of the direction ratio, which the boxes of road
+  markings and of cars in the next lane pass as readily as a car ahead.
+- closing (``contact_check``, ``improved``): the bottom row's distance from the horizon must grow at
+  ``expansion_min`` too (d ln(bottom - horizon) / dt = 1 / TTC on a flat road), so a box whose
+  width jumps when a fragment joins it does not count as closing.
+- sigma_A "adaptive" (``improved``): the paper reports sigma_A settling near 0.6. Starting from T_sp
+  it relaxes (time constant ``sigma_A_tau_s``) towards the whole field's membrane potential plus
+  ``sigma_A_margin``, 1/2 + 0.1 on a quiet scene, and holds while any target is dangerous, so the
+  approaching vehicle cannot raise its own threshold (the "ffi" rule raised it with the masked
+  FFI, which the approaching target itself drives).
 """
 
 from __future__ import annotations
 
-from dataclasses import dataclass
+from dataclasses import dataclass, replace
 
 import numpy as np
+from scipy import stats
 
 from stages.looming.tracking import Track
 
@@ -67,6 +96,38 @@ class CollisionWarningParams:
     significance: float = 3.0  # the width trend must exceed this many standard errors (motion rule)
     inherit_iou: float = 0.3  # a new track overlapping a dangerous one this much continues its count
     horizon_margin: float = 4.0  # px: targets missing the horizon row by more are not judged
+    # Which rules judge a target (module docstring): "field" is the paper's baseline, the whole
+    # field's LGMD spikes against T_sp with no targets and no direction; "network" and "motion"
+    # are Fig. 6's two branches.
+    rules: tuple[str, ...] = ("network", "motion")
+    # Where a target must be to be judged: "horizon" (its box spans the horizon row), "ground"
+    # (it stands on the road and is at least ``min_height_m`` tall there), or "none".
+    gate: str = "horizon"
+    min_height_m: float = 0.5  # "ground" gate: the least height of an obstacle, metres
+    # How sigma_A moves: "ffi" (raised by whole-field motion, kappa) or "adaptive" (relaxes from
+    # sigma_A towards the quiet scene's membrane potential plus ``sigma_A_margin``, time constant
+    # ``sigma_A_tau_s``, and holds while any target is dangerous).
+    sigma_A_rule: str = "ffi"
+    sigma_A_margin: float = 0.1
+    sigma_A_tau_s: float = 2.0
+    # Per-second forms of the frame counts (ours; 0 = use the frame counts): the same hold time
+    # and the same judging age at any frame rate.
+    T_seconds: float = 0.0
+    min_age_s: float = 0.0
+    # The scale-free form of slope_min (ours; 0 = use slope_min): the box width's growth relative
+    # to the width, per second, which is 1 / TTC for a rigid target closing at a constant speed.
+    expansion_min: float = 0.0
+    # horizon_margin is meant at this image width (ours; 0 = pixels as given).
+    reference_width: float = 0.0
+    # In-path test (ours, replaces the direction test when > 0): the box must overlap the ego
+    # vehicle's corridor, this many metres either side of the camera, at the road distance of its
+    # ground contact. Needs the horizon and the camera height.
+    path_half_width_m: float = 0.0
+    # Closing test (ours): the box bottom's own rate, d ln(bottom - horizon) / dt, must also
+    # exceed expansion_min, so the box's width and its distance agree that it closes. For a box
+    # standing on the road the rate is 1 / TTC; the band road-plane compensation leaves under a
+    # vehicle (stages.looming.road) grows a little faster, so it errs towards warning.
+    contact_check: bool = False
 
     def __post_init__(self) -> None:
         if not 0.5 <= self.sigma_A < 1.0:
@@ -75,6 +136,25 @@ class CollisionWarningParams:
             raise ValueError(f"T must be >= 1, got {self.T}")
         if not 0.0 <= self.kappa <= 1.0:
             raise ValueError(f"kappa must be in [0, 1], got {self.kappa}")
+        unknown = set(self.rules) - {"field", "network", "motion"}
+        if unknown or not self.rules:
+            raise ValueError(f"rules must be some of 'field', 'network', 'motion', got {self.rules}")
+        if self.gate not in ("horizon", "ground", "none"):
+            raise ValueError(f"gate must be 'horizon', 'ground' or 'none', got {self.gate!r}")
+        if self.sigma_A_rule not in ("ffi", "adaptive"):
+            raise ValueError(f"sigma_A_rule must be 'ffi' or 'adaptive', got {self.sigma_A_rule!r}")
+        if min(self.T_seconds, self.min_age_s, self.expansion_min, self.reference_width) < 0:
+            raise ValueError("T_seconds, min_age_s, expansion_min and reference_width must be >= 0")
+        if self.sigma_A_tau_s <= 0 or self.min_height_m <= 0:
+            raise ValueError("sigma_A_tau_s and min_height_m must be positive")
+
+    def at_width(self, width: int) -> CollisionWarningParams:
+        """These parameters for frames ``width`` px wide."""
+        if not self.reference_width:
+            return self
+        return replace(
+            self, horizon_margin=self.horizon_margin * width / self.reference_width, reference_width=0.0
+        )
 
 
 @dataclass(frozen=True)
@@ -86,6 +166,9 @@ class TargetAssessment:
     slope: float
     reason: str | None  # "network", "motion" or None
     dangerous_frames: int  # frames in a row this target has been dangerous
+    # 1 / expansion rate: the target's time to collision from its growth, s (None: not closing)
+    ttc_s: float | None = None
+    in_path: bool = False  # in the gate and the ego corridor (or the direction test)
 
 
 @dataclass(frozen=True)
@@ -98,6 +181,12 @@ class CollisionWarning:
     @property
     def warning(self) -> bool:
         return self.level == 2
+
+    @property
+    def ttc_s(self) -> float | None:
+        """The shortest time to collision from growth among the targets in the ego path."""
+        values = [t.ttc_s for t in self.targets if t.in_path and t.ttc_s is not None]
+        return min(values) if values else None
 
 
 def _iou(a: tuple[float, float, float, float], b: tuple[float, float, float, float]) -> float:
@@ -136,18 +225,30 @@ class CollisionWarner:
         params: CollisionWarningParams | None = None,
         horizon_row: float | None = None,
         image_width: int | None = None,
+        camera_height_m: float | None = None,
     ) -> None:
         """``horizon_row``: image row of the horizon in the frames the targets come from (None: no
-        gating); ``image_width``: to know when a box is clipped by the image's side (None: never)."""
+        gating); ``image_width``: to know when a box is clipped by the image's side (None: never);
+        ``camera_height_m``: the camera's height over the road, for the "ground" gate."""
         self.params = params or CollisionWarningParams()
         self.horizon_row = horizon_row
         self.image_width = image_width
-        self._streak: dict[int, int] = {}
-        self._boxes: dict[int, tuple[float, float, float, float]] = {}
+        self.camera_height_m = camera_height_m
+        self.reset()
 
     def reset(self) -> None:
-        self._streak = {}
-        self._boxes = {}
+        self._streak: dict[int, int] = {}
+        self._boxes: dict[int, tuple[float, float, float, float]] = {}
+        self._sigma_a = self.params.sigma_A
+        self._last_time: float | None = None
+        self._frame_interval: float | None = None
+        self._field_streak = 0
+
+    def _frames(self, seconds: float, frames: int) -> int:
+        """``seconds`` as a frame count at the drive's frame rate, or ``frames`` when not given."""
+        if seconds <= 0 or self._frame_interval is None:
+            return frames
+        return max(1, round(seconds / self._frame_interval))
 
     def _previous_streak(self, track: Track) -> int:
         """Frames in a row this target was dangerous up to the last frame. Its own count, or, when
@@ -161,29 +262,38 @@ class CollisionWarner:
         ]
         return max([own, *inherited])
 
-    def _growth_is_significant(self, track: Track) -> bool:
-        """Is the box-width growth a trend rather than jitter? Least-squares slope of the width
-        over the last ``min_age`` observations at least ``significance`` standard errors."""
-        frames = np.asarray(track.frames[-self.params.min_age :], dtype=np.float64)
-        widths = np.asarray(track.sizes[-self.params.min_age :, 0], dtype=np.float64)
-        if len(frames) < 3:
+    def _growth_is_significant(self, track: Track, min_age: int | None = None) -> bool:
+        """Is the box-width growth a trend rather than jitter? Over the last ``min_age``
+        observations, the Theil-Sen slope of the width (the median of the pairwise slopes) has its
+        confidence interval (``significance`` sigmas wide) above zero. Theil-Sen, not least
+        squares: a box that merges with a fragment for one frame in ten is an outlier the median
+        ignores, where it triples a least-squares standard error."""
+        n = min_age or self.params.min_age
+        frames = np.asarray(track.frames[-n:], dtype=np.float64)
+        widths = np.asarray(track.sizes[-n:, 0], dtype=np.float64)
+        if len(frames) < 3 or np.ptp(frames) == 0:
             return False
-        t = frames - frames.mean()
-        sxx = float(np.sum(t * t))
-        if sxx == 0.0:
-            return False
-        slope = float(np.sum(t * (widths - widths.mean())) / sxx)
-        residuals = widths - widths.mean() - slope * t
-        standard_error = float(np.sqrt(np.sum(residuals**2) / max(len(frames) - 2, 1) / sxx))
-        return slope > self.params.significance * standard_error
+        confidence = float(2.0 * stats.norm.cdf(self.params.significance) - 1.0)
+        _, _, low, _ = stats.theilslopes(widths, frames, alpha=confidence)
+        return bool(low > 0.0)
 
-    def _spans_horizon(self, track: Track) -> bool:
-        """Could the box be a vehicle on the road? Its ground contact is below the horizon at any
-        distance, and its roof above it when the vehicle is taller than the camera is high."""
-        if self.horizon_row is None:
+    def _in_gate(self, track: Track) -> bool:
+        """Could the box be a vehicle on the road?"""
+        if self.horizon_row is None or self.params.gate == "none":
             return True
         margin = self.params.horizon_margin
-        return track.box[1] <= self.horizon_row + margin and track.box[3] >= self.horizon_row - margin
+        top, bottom = track.box[1], track.box[3]
+        if self.params.gate == "horizon":
+            # Its ground contact is below the horizon at any distance, and its roof above it when
+            # the vehicle is taller than the camera is high.
+            return top <= self.horizon_row + margin and bottom >= self.horizon_row - margin
+        # "ground": the box bottom is its ground contact, so the road is at distance Z = f h /
+        # (bottom - horizon), and an obstacle H tall there is (bottom - horizon) H / h px tall:
+        # right for any camera height, where the horizon test is right only for H > h.
+        if bottom < self.horizon_row + margin or not self.camera_height_m:
+            return False
+        below = bottom - self.horizon_row
+        return bottom - top >= below * self.params.min_height_m / self.camera_height_m
 
     def _clipped(self, track: Track) -> bool:
         """Did the box touch the left or right image border in its motion curve?"""
@@ -193,37 +303,112 @@ class CollisionWarner:
         right = track.history[:, 0] + track.sizes[:, 0] / 2
         return bool(left.min() <= 1.0 or right.max() >= self.image_width - 1.0)
 
-    def update(
-        self, tracks: tuple[Track, ...], behaviour: dict[int, float], ffi: float, T_ffi: float
-    ) -> CollisionWarning:
-        """``behaviour`` maps track id to its network output; ``ffi``/``T_ffi`` from the LGMD."""
+    def _growing(self, track: Track) -> bool:
+        """Fig. 6's slope test: px/frame as the paper, or the scale-free expansion rate."""
+        if self.params.expansion_min > 0:
+            return track.expansion_rate > self.params.expansion_min
+        return track.slope > self.params.slope_min
+
+    def _towards(self, track: Track) -> bool:
+        """Fig. 6's direction test, or the corridor test when path_half_width_m is set."""
         p = self.params
-        sigma_a = p.sigma_A + (1.0 - p.sigma_A) * p.kappa * min(1.0, max(0.0, ffi / T_ffi))
+        if p.path_half_width_m <= 0 or self.horizon_row is None or not self.camera_height_m:
+            return abs(track.direction) > p.direction_min
+        px_per_m = max(track.box[3] - self.horizon_row, 0.0) / self.camera_height_m
+        centre = self.image_width / 2 if self.image_width else (track.box[0] + track.box[2]) / 2
+        half = p.path_half_width_m * px_per_m
+        return track.box[0] < centre + half and track.box[2] > centre - half
+
+    def _closing(self, track: Track, min_age: int) -> bool:
+        """The box bottom's rate d ln(bottom - horizon)/dt over the last ``min_age`` observations."""
+        if not self.params.contact_check:
+            return True
+        if self.horizon_row is None or track.times is None:
+            return False
+        times = track.times[-min_age:]
+        below = (track.history[-min_age:, 1] + track.sizes[-min_age:, 1] / 2) - self.horizon_row
+        if len(times) < 3 or np.ptp(times) <= 0 or np.any(below <= 0):
+            return False
+        t = times - times.mean()
+        rate = float(np.dot(t, np.log(below) - np.log(below).mean()) / np.dot(t, t))
+        return rate > self.params.expansion_min
+
+    def update(
+        self,
+        tracks: tuple[Track, ...],
+        behaviour: dict[int, float],
+        ffi: float,
+        T_ffi: float,
+        time_s: float | None = None,
+        membrane_potential: float = 0.5,
+        field_spike: bool = False,
+    ) -> CollisionWarning:
+        """``behaviour`` maps track id to its network output; ``ffi``/``T_ffi``, the whole field's
+        ``membrane_potential`` and whether it spiked, from the LGMD; ``time_s`` the frame's time."""
+        p = self.params
+        dt = None
+        if time_s is not None and self._last_time is not None and time_s > self._last_time:
+            dt = time_s - self._last_time
+            # The frame interval as a slow median-like estimate, robust to one dropped frame.
+            self._frame_interval = (
+                dt if self._frame_interval is None else min(dt, self._frame_interval * 1.05)
+            )
+        self._last_time = time_s
+        if p.sigma_A_rule == "ffi":
+            sigma_a = p.sigma_A + (1.0 - p.sigma_A) * p.kappa * min(1.0, max(0.0, ffi / T_ffi))
+        else:
+            sigma_a = self._sigma_a
+        min_age = self._frames(p.min_age_s, p.min_age)
+        hold = self._frames(p.T_seconds, p.T)
         streak: dict[int, int] = {}
         assessments = []
         for track in tracks:
             output = behaviour.get(track.track_id, 0.5)
             reason = None
-            if track.missed == 0 and self._spans_horizon(track):
-                if output > sigma_a:
+            if track.missed == 0 and self._in_gate(track):
+                if "network" in p.rules and output > sigma_a:
                     reason = "network"
                 elif (
-                    track.age >= p.min_age
-                    and abs(track.direction) > p.direction_min
-                    and track.slope > p.slope_min
+                    "motion" in p.rules
+                    and track.age >= min_age
+                    and self._towards(track)
+                    and self._growing(track)
+                    and self._closing(track, min_age)
                     and not self._clipped(track)
-                    and self._growth_is_significant(track)
+                    and self._growth_is_significant(track, min_age)
                 ):
                     reason = "motion"
             count = self._previous_streak(track) + 1 if reason else 0
             streak[track.track_id] = count
+            ttc = 1.0 / track.expansion_rate if track.expansion_rate > 0 else None
+            in_path = track.missed == 0 and self._in_gate(track) and self._towards(track)
             assessments.append(
                 TargetAssessment(
-                    track.track_id, track.box, output, track.direction, track.slope, reason, count
+                    track.track_id,
+                    track.box,
+                    output,
+                    track.direction,
+                    track.slope,
+                    reason,
+                    count,
+                    ttc,
+                    in_path,
                 )
             )
         self._streak = streak
         self._boxes = {t.track_id: t.box for t in tracks}
-        warning_ids = tuple(a.track_id for a in assessments if a.dangerous_frames >= p.T)
-        level = 2 if warning_ids else (1 if any(a.reason for a in assessments) else 0)
+        warning_ids = tuple(a.track_id for a in assessments if a.dangerous_frames >= hold)
+        dangerous = any(a.reason for a in assessments)
+        level = 2 if warning_ids else (1 if dangerous else 0)
+        if "field" in p.rules:
+            # The paper's baseline: the network's whole-field output against its threshold.
+            self._field_streak = self._field_streak + 1 if field_spike else 0
+            field_level = 2 if self._field_streak >= hold else (1 if field_spike else 0)
+            level = max(level, field_level)
+            dangerous = dangerous or field_spike
+        if p.sigma_A_rule == "adaptive" and not dangerous and dt is not None:
+            # Relax towards the quiet scene's potential; a dangerous target holds it, so an
+            # approaching vehicle cannot raise its own threshold.
+            target = min(0.99, max(0.5, membrane_potential + p.sigma_A_margin))
+            self._sigma_a += min(1.0, dt / p.sigma_A_tau_s) * (target - self._sigma_a)
         return CollisionWarning(level, sigma_a, tuple(assessments), warning_ids)

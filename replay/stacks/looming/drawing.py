@@ -32,6 +32,7 @@ GLOBAL_COLOUR = (255, 200, 0)
 FOREGROUND_COLOUR = (255, 140, 0)
 REGION_COLOUR = (200, 80, 255)
 WARNING_NAMES = {0: "safe", 1: "caution", 2: "WARNING"}
+TTC_SHOWN_S = 10.0  # the TTC series is clipped here: a target barely growing has a TTC of minutes
 # LGMD layers are logged at most this wide: enough to see the layer, cheap in the .rrd.
 LAYER_WIDTH = 320
 # Each layer's fixed colour scale (grey levels -> the colormap's ends), the same on every frame so
@@ -84,8 +85,11 @@ def _stage_series_styles(rec: rr.RecordingStream, variant: str, stage: str) -> N
         series_style(rec, f"{prefix}/level", f"{variant} warning level", widths=2.0)
         series_style(rec, f"{prefix}/sigma_A", f"{variant} sigma_A", colors=(150, 150, 150))
         series_style(rec, f"{prefix}/max_behaviour", f"{variant} strongest target output")
+        series_style(rec, f"{prefix}/ttc", f"{variant} TTC from growth, in-path targets (s)")
     elif stage == "tracking":
         series_style(rec, f"{prefix}/count", f"{variant} live tracks")
+    elif stage == "foreground":
+        series_style(rec, f"{prefix}/road_speed", f"{variant} speed from the road's motion (m/s)")
 
 
 @log_result.register
@@ -180,6 +184,8 @@ def _(result: Foreground, rec: rr.RecordingStream, prefix: str) -> None:
             radii=0.5,
         ),
     )
+    if result.road_speed_mps is not None:
+        rec.log(f"{prefix}/road_speed", rr.Scalars(result.road_speed_mps))
 
 
 @log_result.register
@@ -202,7 +208,10 @@ def _(result: TrackingResult, rec: rr.RecordingStream, prefix: str) -> None:
         xyxy_boxes(
             [t.box for t in tracks],
             class_ids=[t.track_id for t in tracks],
-            labels=[f"#{t.track_id} dir {t.direction:+.2f} slope {t.slope:+.2f}" for t in tracks],
+            labels=[
+                f"#{t.track_id} dir {t.direction:+.2f} slope {t.slope:+.2f} growth {t.expansion_rate:+.2f}/s"
+                for t in tracks
+            ],
             show_labels=False,
         ),
     )
@@ -243,6 +252,8 @@ def _(result: LGMDResult, rec: rr.RecordingStream, prefix: str) -> None:
 def _(result: CollisionWarning, rec: rr.RecordingStream, prefix: str) -> None:
     rec.log(f"{prefix}/level", rr.Scalars(float(result.level)))
     rec.log(f"{prefix}/sigma_A", rr.Scalars(result.sigma_A))
+    if result.ttc_s is not None:
+        rec.log(f"{prefix}/ttc", rr.Scalars(min(result.ttc_s, TTC_SHOWN_S)))
     # One series, not one per track id: real drives make hundreds of short-lived tracks.
     strongest = max((t.behaviour for t in result.targets), default=0.5)
     rec.log(f"{prefix}/max_behaviour", rr.Scalars(strongest))

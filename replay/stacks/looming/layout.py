@@ -36,6 +36,8 @@ SERIES_VIEWS: list[tuple[str, str, tuple[str, ...]]] = [
     ("collision_warning", "Warning level (0 safe, 1 caution, 2 warning)", ("level",)),
     ("lgmd", "LGMD membrane potential Y_lob and T_sp", ("membrane_potential", "threshold")),
     ("collision_warning", "Strongest target's network output vs sigma_A", ("max_behaviour", "sigma_A")),
+    ("collision_warning", "TTC from the growth of in-path targets (s)", ("ttc",)),
+    ("foreground", "Speed from the road's motion (m/s)", ("road_speed",)),
     ("stabilization", "Stabilisation: PSNR to previous frame (dB)", ("psnr",)),
     ("stabilization", "Stabilisation: cumulative offset M (px)", ("cumulative_offset/**",)),
     ("weather", "Weather scores w1 sunny, w2 overcast, w3 foggy", ("score/**",)),

@@ -6,7 +6,8 @@ The stages themselves are plain numpy-in, dataclass-out code in ``stages/looming
 from __future__ import annotations
 
 import math
-from dataclasses import dataclass
+from collections import deque
+from dataclasses import dataclass, replace
 from typing import Any, Literal
 
 import cv2
@@ -16,6 +17,7 @@ from replay.stacks.base import FrameContext, StageDef, StageRunner
 from stages.camera import CameraModel
 from stages.looming.lgmd import LGMD, LGMDParams
 from stages.looming.motion import GlobalMotion, GlobalMotionEstimator, GlobalMotionParams
+from stages.looming.road import compensate_road, estimate_advance
 from stages.looming.stabilization import StabilizationParams, Stabilized, Stabilizer
 from stages.looming.targets import (
     Foreground,
@@ -39,9 +41,27 @@ def stabilized_gray(ctx: FrameContext) -> np.ndarray:
     return ctx.cache["stabilized_gray"]
 
 
+# Frames a target must have been tracked for its cells to be left out of the global motion: the
+# frame difference makes short-lived "targets" of road texture everywhere.
+_CONFIRMED_AGE = 5
+
+
 def _global_motion(params: GlobalMotionParams, earlier: dict[str, Any]) -> StageRunner:
     estimator = GlobalMotionEstimator(params)
-    return lambda ctx: estimator.update(ctx.gray)
+    # The results of the last frames (filled in by the later stages of each frame): their tracked
+    # targets move on their own and are left out of this frame's global motion. Three frames, so
+    # a target its tracker loses for a frame or two still counts.
+    previous: deque[dict[str, Any]] = deque(maxlen=3)
+
+    def run(ctx: FrameContext) -> GlobalMotion:
+        trackings = [r["tracking"] for r in previous if "tracking" in r]
+        previous.append(ctx.results)
+        if not params.exclude_targets or not trackings:
+            return estimator.update(ctx.gray)
+        boxes = [t.box for tracking in trackings for t in tracking.tracks if t.age >= _CONFIRMED_AGE]
+        return estimator.update(ctx.gray, exclude=np.array(boxes).reshape(-1, 4))
+
+    return run
 
 
 def _stabilization(params: StabilizationParams, earlier: dict[str, Any]) -> StageRunner:
@@ -70,27 +90,57 @@ def _valid_area(shape: tuple[int, int], compensation: tuple[float, float]) -> np
     return valid
 
 
+def time_s(ctx: FrameContext) -> float:
+    return ctx.frame.timestamp_ns * 1e-9
+
+
 def _foreground(params: ForegroundParams, earlier: dict[str, Any]) -> StageRunner:
-    previous: dict[str, Any] = {}
+    # Recent frames (time, grey, valid area, road advance q from the frame before): the one
+    # ``baseline_s`` back is differenced, and with road_plane the advances since it add up.
+    recent: deque[tuple[float, np.ndarray, np.ndarray | None, float]] = deque()
+    scaled: dict[int, ForegroundParams] = {}
 
     def run(ctx: FrameContext) -> Foreground:
+        # Every recording has a camera, calibrated or estimated (its horizon row is what counts).
+        camera = ctx.camera
         gray = stabilized_gray(ctx)
+        now = time_s(ctx)
         stabilized: Stabilized | None = ctx.results.get("stabilization")
         valid = _valid_area(gray.shape, stabilized.compensation) if stabilized is not None else None
-        before = previous.get("gray")
-        if before is None or before.shape != gray.shape:
-            before, before_valid = gray, valid
+        if recent and recent[-1][1].shape != gray.shape:
+            recent.clear()
+        q = 0.0
+        if params.road_plane and camera is not None and recent:
+            last_time, last_gray = recent[-1][0], recent[-1][1]
+            q_max = params.max_speed_mps * max(now - last_time, 1e-3) / (camera.fy * camera.mounting_height_m)
+            q = estimate_advance(last_gray, gray, camera.horizon_row(), camera.cx, q_max)
+        recent.append((now, gray, valid, q))
+        # Keep frames back to the baseline; difference against the newest at least that old (or
+        # the oldest kept, early in a drive), and always against an earlier frame than this one.
+        while len(recent) > 2 and recent[1][0] <= now - max(params.baseline_s, 1e-9):
+            recent.popleft()
+        if len(recent) > 1:
+            before_time, before, before_valid, _ = recent[0]
         else:
-            before_valid = previous.get("valid")
+            before_time, before, before_valid = now, gray, valid
         both = valid if before_valid is None else (before_valid if valid is None else valid & before_valid)
-        previous["gray"], previous["valid"] = gray, valid
-        return extract_foreground(before, gray, params, valid=both)
+        width = gray.shape[1]
+        if width not in scaled:
+            scaled[width] = params.at_width(width)
+        if not params.road_plane or camera is None or len(recent) < 2:
+            return extract_foreground(before, gray, scaled[width], valid=both)
+        advance = sum(entry[3] for entry in list(recent)[1:])
+        road = compensate_road(before, gray, camera.horizon_row(), camera.cx, advance)
+        area = road.valid if both is None else road.valid & both
+        found = extract_foreground(road.warped, gray, scaled[width], valid=area)
+        span = max(now - before_time, 1e-3)
+        return replace(found, road_speed_mps=advance * camera.fy * camera.mounting_height_m / span)
 
     return run
 
 
 def _regions(params: RegionSynthesisParams, earlier: dict[str, Any]) -> StageRunner:
-    return lambda ctx: synthesize_regions(ctx.results["foreground"].boxes, params)
+    return lambda ctx: synthesize_regions(ctx.results["foreground"].boxes, params.at_width(ctx.gray.shape[1]))
 
 
 def _tracking(params: TrackerParams, earlier: dict[str, Any]) -> StageRunner:
@@ -99,8 +149,8 @@ def _tracking(params: TrackerParams, earlier: dict[str, Any]) -> StageRunner:
     def run(ctx: FrameContext) -> TrackingResult:
         if "tracker" not in tracker:
             height, width = ctx.gray.shape
-            tracker["tracker"] = TargetTracker(params, image_size=(width, height))
-        return tracker["tracker"].update(ctx.results["regions"].boxes)
+            tracker["tracker"] = TargetTracker(params.at_width(width), image_size=(width, height))
+        return tracker["tracker"].update(ctx.results["regions"].boxes, time_s=time_s(ctx))
 
     return run
 
@@ -133,9 +183,10 @@ def _collision_warning(params: CollisionWarningParams, earlier: dict[str, Any]) 
     camera: CameraModel | None = earlier.get("_camera")
     # Stabilised frames keep the camera's mean pitch, so the calibrated horizon holds for them.
     warner = CollisionWarner(
-        params,
+        params.at_width(camera.width) if camera is not None else params,
         horizon_row=camera.horizon_row() if camera is not None else None,
         image_width=camera.width if camera is not None else None,
+        camera_height_m=camera.mounting_height_m if camera is not None else None,
     )
     lgmd_params: LGMDParams = earlier["lgmd"]
 
@@ -146,7 +197,15 @@ def _collision_warning(params: CollisionWarningParams, earlier: dict[str, Any]) 
         behaviour = {
             t.track_id: target_potential(lgmd.summation, t.box, scale, lgmd_params.C_sig) for t in tracks
         }
-        return warner.update(tracks, behaviour, lgmd.ffi, lgmd_params.T_ffi)
+        return warner.update(
+            tracks,
+            behaviour,
+            lgmd.ffi,
+            lgmd_params.T_ffi,
+            time_s=time_s(ctx),
+            membrane_potential=lgmd.membrane_potential,
+            field_spike=lgmd.spike,
+        )
 
     return run
 

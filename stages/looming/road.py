@@ -1,0 +1,120 @@
+"""Road-plane compensation for frame differencing (ours, for the improved seed-000 stack).
+
+Frame differencing on a moving car sees the road: its texture and markings stream past faster
+than a vehicle ahead looms, so the foreground of the paper's two-frame difference is mostly road,
+and region synthesis (formula 12) merges the car with it. A vehicle closing at TTC 2-3 s barely
+changes from one frame to the next, while the road below it moves by pixels.
+
+The road is a plane, so its motion between two frames is one homography: with the camera moved
+forward by d metres, a road point at distance Z (image row y, y - y_h = f h / Z below the horizon
+row y_h) is now at Z - d, and the earlier frame's pixel for the current (x, y) is
+
+    y0 - y_h = (y - y_h) s,   x0 - c_x = (x - c_x) s,   s = 1 / (1 + q (y - y_h)),   q = d / (f h)
+
+Warping the earlier frame by it cancels the road; what does not cancel stands off the road
+(planar parallax, as in Mallot et al., "Inverse perspective mapping simplifies optical flow
+computation and obstacle detection", Biol. Cybern. 1991). A vehicle ahead shows as a band under
+its ground contact, exactly as wide as the vehicle, whose top is its ground contact row.
+
+Only q, the advance over the camera height and focal length, is estimated (a 1-D search of the
+mean absolute difference on a half-size image), so neither the speed nor f nor h need be
+known: the camera's horizon row and principal point fix the warp, f and h only bound the search
+(``max_speed_mps``). Rows above the horizon (plus ``margin_rows``) are left out: the warp is not
+defined there, and a vehicle's ground contact is always below it.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+import cv2
+import numpy as np
+
+_SEARCH_DOWNSAMPLE = 2
+
+
+@dataclass(frozen=True)
+class RoadCompensation:
+    warped: np.ndarray  # the earlier frame warped onto this one by the road homography (uint8)
+    valid: np.ndarray  # (H, W) bool: below the horizon, where the warp is defined
+    q: float  # advance over f h, 1/px (see the module docstring)
+
+
+def road_maps(
+    shape: tuple[int, int], horizon_row: float, cx: float, q: float, scale: int = 1
+) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+    """cv2.remap maps (x, y of the earlier frame per current pixel) and the valid area, for an image
+    of ``shape`` that is the full frame downsampled by ``scale``. The warp's scale s depends on the
+    row alone, so the maps are outer products of a row and a column vector."""
+    height, width = shape
+    offset = (scale - 1) / 2.0  # pixel centres of a downsampled image in full-frame pixels
+    ys = np.arange(height, dtype=np.float32) * scale + offset
+    xs = np.arange(width, dtype=np.float32) * scale + offset
+    below = ys - np.float32(horizon_row)
+    valid_rows = below > 0
+    s = np.where(valid_rows, 1.0 / (1.0 + q * np.maximum(below, 0.0)), 1.0).astype(np.float32)
+    map_x = ((cx + (xs[None, :] - cx) * s[:, None]) - offset) / scale
+    map_y = np.broadcast_to((((horizon_row + below * s) - offset) / scale)[:, None], (height, width))
+    valid = np.broadcast_to(valid_rows[:, None], (height, width)).copy()
+    return map_x.astype(np.float32), np.ascontiguousarray(map_y, dtype=np.float32), valid
+
+
+def estimate_advance(
+    previous: np.ndarray, current: np.ndarray, horizon_row: float, cx: float, q_max: float, steps: int = 24
+) -> float:
+    """q in [-q_max, q_max] that best cancels the road between two consecutive grey frames
+    (coarse grid, then fine); negative when the camera moves away from what it sees (a rear
+    camera). Consecutive frames, because over longer spans the road moves so far that its
+    blotchy texture matches itself at wrong shifts too; advances over a span add up.
+
+    The cost is the mean absolute difference over the textured pixels of the lower half of the
+    road in view (the top fifth of the gradient magnitude there): there the road moves most, a
+    vehicle covers it only when very close, and on a foggy or plain road most pixels are flat and
+    agree for any q. Pixels the warp takes from outside the earlier frame do not count.
+    """
+    k = _SEARCH_DOWNSAMPLE
+    size = (max(1, current.shape[1] // k), max(1, current.shape[0] // k))
+    small_prev = cv2.resize(previous, size, interpolation=cv2.INTER_AREA).astype(np.float32)
+    small_cur = cv2.resize(current, size, interpolation=cv2.INTER_AREA).astype(np.float32)
+    first_row = int(np.ceil((horizon_row + 0.5 * (current.shape[0] - horizon_row)) / k))
+    region = small_cur[first_row:]
+    if region.size == 0 or q_max <= 0 or not np.any(region != small_prev[first_row:]):
+        return 0.0
+    gradient = np.abs(cv2.Sobel(region, cv2.CV_32F, 1, 0)) + np.abs(cv2.Sobel(region, cv2.CV_32F, 0, 1))
+    textured = gradient >= np.quantile(gradient, 0.8)
+    # Rows that do not change between the frames are not road: the bonnet, the dashboard, a
+    # caption burnt into the video. Their edges would pull q to 0.
+    activity = np.mean(np.abs(small_prev[first_row:] - region), axis=1)
+    textured &= (activity >= 0.25 * np.median(activity))[:, None]
+    height, width = small_prev.shape
+
+    def cost(q: float) -> float:
+        map_x, map_y, _ = road_maps(region.shape, horizon_row - first_row * k, cx, q, scale=k)
+        map_y = map_y + first_row
+        warped = cv2.remap(small_prev, map_x, map_y, cv2.INTER_LINEAR, borderMode=cv2.BORDER_REPLICATE)
+        inside = textured & (map_y >= 0) & (map_y <= height - 1) & (map_x >= 0) & (map_x <= width - 1)
+        if inside.sum() < 0.25 * textured.sum():
+            return np.inf
+        return float(np.mean(np.abs(warped - region)[inside]))
+
+    grid = np.linspace(-q_max, q_max, 2 * steps + 1)
+    best = grid[int(np.argmin([cost(q) for q in grid]))]
+    step = grid[1] - grid[0]
+    fine = np.linspace(best - step, best + step, 9)
+    return float(fine[int(np.argmin([cost(q) for q in fine]))])
+
+
+def compensate_road(
+    previous: np.ndarray,
+    current: np.ndarray,
+    horizon_row: float,
+    cx: float,
+    q: float,
+    margin_rows: float = 0.0,
+) -> RoadCompensation:
+    """Warp ``previous`` onto ``current`` by the road plane's advance q between them."""
+    map_x, map_y, valid = road_maps(current.shape, horizon_row, cx, q)
+    warped = cv2.remap(previous, map_x, map_y, cv2.INTER_LINEAR, borderMode=cv2.BORDER_REPLICATE)
+    rows = np.arange(current.shape[0])[:, None]
+    valid &= (rows > horizon_row + margin_rows) & (map_y >= 0) & (map_y <= current.shape[0] - 1)
+    return RoadCompensation(warped=warped, valid=valid, q=q)
