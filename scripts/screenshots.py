@@ -3,7 +3,7 @@
     python scripts/screenshots.py [-o docs/screenshots] [--only seed000 ...]
 
 Per stack, its bundled A/B run on a drive with ground truth, shot on a frame chosen from that
-truth: seed 000 (original vs improved) 5 and 30 frames before the collision of synth_approach;
+truth: seed 000 (original vs improved) 5 and 60 frames before the collision of synth_approach;
 seed 001 (bsd_baseline vs bsd_proposed) when a car overtaking on synth_bsd_highway is first
 under the warning's t_C threshold. Each run replays only up to its frame. Prints every view with
 what it failed to show (its reports, the views in background tabs included); exits 1 if any view
@@ -33,9 +33,9 @@ sys.path.insert(0, str(ROOT))
 from replay.cli import main as replay_main  # noqa: E402
 from replay.readers import open_recording  # noqa: E402
 
-# The seed-000 shots: a few frames before the collision (the improved variant has warned by then,
-# N_ts = 5 spikes in a row, and the lead car fills the frame) and a second earlier (the car in view).
-BEFORE_COLLISION = (5, 30)
+# The seed-000 shots: a few frames before the collision (the lead car fills the frame, both variants
+# warn) and two seconds earlier (improved warns on the car's growth, the original is silent).
+BEFORE_COLLISION = (5, 60)
 # seed 001's t_C warning threshold Tt1 (replay/variants/bsd_*.toml, ISO 17387): the shot is on the
 # first frame an overtaking car is under it.
 WARN_TTC_S = 1.5
