@@ -188,8 +188,12 @@ def assert_early_warning(run: dict, label: str) -> None:
     before = [f for f in run["warned"] if f < collision]
     assert before, f"{label}: no warning before collision frame {collision}"
     lead = (collision - before[0]) / run["fps"]
-    print(f"{label}: first warning at true TTC {run['first_ttc']:.2f} s, lead time {lead:.2f} s")
+    # A driver needs the alert to last: the share of frames from the first warning to the impact
+    # that warn.
+    on = len(before) / (collision - before[0])
+    print(f"{label}: first warning at true TTC {run['first_ttc']:.2f} s, lead time {lead:.2f} s, on {on:.0%}")
     assert MIN_WARNING_TTC_S <= run["first_ttc"] <= MAX_WARNING_TTC_S, label
+    assert on >= 0.9, label
 
 
 @pytest.mark.parametrize("seed", [0, 1, 2])

@@ -228,3 +228,12 @@ def test_adaptive_sigma_A_settles_near_the_papers_value_and_holds_while_dangerou
         for i in range(30)
     ]
     assert max(held) == pytest.approx(min(held))
+
+
+def test_a_warning_is_held_for_hold_s() -> None:
+    """Once raised, the warning stays on hold_s after the last frame that raised it, then drops."""
+    w = warner(rules=("field",), T=1, hold_s=0.5)
+    spikes = [1] * 3 + [0] * 30
+    levels = [w.update((), {}, 0.0, 10.0, time_s=i / 30, field_spike=s).level for i, s in enumerate(spikes)]
+    # Last raised at frame 2 (t = 1/15 s): on through t = 0.5 + 1/15 s, frame 17; off from 18.
+    assert levels[:18] == [2] * 18 and set(levels[18:]) == {0}

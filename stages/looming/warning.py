@@ -119,6 +119,11 @@ class CollisionWarningParams:
     expansion_min: float = 0.0
     # horizon_margin is meant at this image width (ours; 0 = pixels as given).
     reference_width: float = 0.0
+    # Seconds a warning stays on after the last frame that raised it (ours; 0 = none). In the last
+    # half second of an approach the car fills the view, its band leaves the image and the
+    # warning lapsed just before the impact; FCW alerts are held for a minimum time for the same
+    # reason (a driver needs the alert to last).
+    hold_s: float = 0.0
     # In-path test (ours, replaces the direction test when > 0): the box must overlap the ego
     # vehicle's corridor, this many metres either side of the camera, at the road distance of its
     # ground contact. Needs the horizon and the camera height.
@@ -143,8 +148,8 @@ class CollisionWarningParams:
             raise ValueError(f"gate must be 'horizon', 'ground' or 'none', got {self.gate!r}")
         if self.sigma_A_rule not in ("ffi", "adaptive"):
             raise ValueError(f"sigma_A_rule must be 'ffi' or 'adaptive', got {self.sigma_A_rule!r}")
-        if min(self.T_seconds, self.min_age_s, self.expansion_min, self.reference_width) < 0:
-            raise ValueError("T_seconds, min_age_s, expansion_min and reference_width must be >= 0")
+        if min(self.T_seconds, self.min_age_s, self.expansion_min, self.reference_width, self.hold_s) < 0:
+            raise ValueError("T_seconds, min_age_s, expansion_min, reference_width and hold_s must be >= 0")
         if self.sigma_A_tau_s <= 0 or self.min_height_m <= 0:
             raise ValueError("sigma_A_tau_s and min_height_m must be positive")
 
@@ -243,6 +248,7 @@ class CollisionWarner:
         self._last_time: float | None = None
         self._frame_interval: float | None = None
         self._field_streak = 0
+        self._warned_at: float | None = None
 
     def _frames(self, seconds: float, frames: int) -> int:
         """``seconds`` as a frame count at the drive's frame rate, or ``frames`` when not given."""
@@ -406,6 +412,11 @@ class CollisionWarner:
             field_level = 2 if self._field_streak >= hold else (1 if field_spike else 0)
             level = max(level, field_level)
             dangerous = dangerous or field_spike
+        if p.hold_s > 0 and time_s is not None:
+            if level == 2:
+                self._warned_at = time_s
+            elif self._warned_at is not None and time_s - self._warned_at <= p.hold_s:
+                level = 2
         if p.sigma_A_rule == "adaptive" and not dangerous and dt is not None:
             # Relax towards the quiet scene's potential; a dangerous target holds it, so an
             # approaching vehicle cannot raise its own threshold.
