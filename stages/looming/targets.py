@@ -54,12 +54,14 @@ plane's motion (``road_plane``; ``stages.looming.road``), which the wiring does 
 
 from __future__ import annotations
 
-from dataclasses import dataclass, replace
+from dataclasses import dataclass
 
 import cv2
 import numpy as np
 from scipy.sparse import csr_matrix
 from scipy.sparse.csgraph import connected_components
+
+from stages.looming.units import scaled_to_width
 
 
 @dataclass(frozen=True)
@@ -94,21 +96,7 @@ class ForegroundParams:
 
     def at_width(self, width: int) -> ForegroundParams:
         """These parameters for frames ``width`` px wide."""
-        if not self.reference_width:
-            return self
-        k = width / self.reference_width
-
-        def odd(size: int) -> int:  # kernels stay odd so they are centred (even sizes round up)
-            scaled = max(1, round(size * k))
-            return size if size <= 1 else scaled + (1 - scaled % 2)
-
-        return replace(
-            self,
-            erode_size=odd(self.erode_size),
-            dilate_size=odd(self.dilate_size),
-            min_area=round(self.min_area * k * k),
-            reference_width=0.0,
-        )
+        return scaled_to_width(self, width, areas=("min_area",), kernels=("erode_size", "dilate_size"))
 
     def __post_init__(self) -> None:
         if not 0 <= self.threshold <= 255:
@@ -218,9 +206,7 @@ class RegionSynthesisParams:
 
     def at_width(self, width: int) -> RegionSynthesisParams:
         """These parameters for frames ``width`` px wide."""
-        if not self.reference_width:
-            return self
-        return replace(self, sigma=self.sigma * width / self.reference_width, reference_width=0.0)
+        return scaled_to_width(self, width, lengths=("sigma",))
 
 
 @dataclass(frozen=True)

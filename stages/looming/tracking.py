@@ -54,10 +54,12 @@ Where the paper is vague we chose:
 from __future__ import annotations
 
 from collections import deque
-from dataclasses import dataclass, field, replace
+from dataclasses import dataclass, field
 
 import numpy as np
 from scipy.optimize import linear_sum_assignment
+
+from stages.looming.units import scaled_to_width
 
 _MIN_FIT_POINTS = 3  # two points are a single displacement, which box jitter dominates
 
@@ -105,11 +107,7 @@ class TrackerParams:
 
     def at_width(self, width: int) -> TrackerParams:
         """These parameters for frames ``width`` px wide (pixel lengths scaled from reference_width)."""
-        if not self.reference_width:
-            return self
-        return replace(
-            self, match_distance=self.match_distance * width / self.reference_width, reference_width=0.0
-        )
+        return scaled_to_width(self, width, lengths=("match_distance",))
 
 
 @dataclass(frozen=True)

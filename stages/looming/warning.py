@@ -77,12 +77,13 @@ per-second and metric forms of the thresholds):
 
 from __future__ import annotations
 
-from dataclasses import dataclass, replace
+from dataclasses import dataclass
 
 import numpy as np
 from scipy import stats
 
 from stages.looming.tracking import Track
+from stages.looming.units import scaled_to_width
 
 
 @dataclass(frozen=True)
@@ -155,11 +156,7 @@ class CollisionWarningParams:
 
     def at_width(self, width: int) -> CollisionWarningParams:
         """These parameters for frames ``width`` px wide."""
-        if not self.reference_width:
-            return self
-        return replace(
-            self, horizon_margin=self.horizon_margin * width / self.reference_width, reference_width=0.0
-        )
+        return scaled_to_width(self, width, lengths=("horizon_margin",))
 
 
 @dataclass(frozen=True)
@@ -371,13 +368,15 @@ class CollisionWarner:
         for track in tracks:
             output = behaviour.get(track.track_id, 0.5)
             reason = None
-            if track.missed == 0 and self._in_gate(track):
+            in_gate = track.missed == 0 and self._in_gate(track)
+            in_path = in_gate and self._towards(track)
+            if in_gate:
                 if "network" in p.rules and output > sigma_a:
                     reason = "network"
                 elif (
                     "motion" in p.rules
                     and track.age >= min_age
-                    and self._towards(track)
+                    and in_path
                     and self._growing(track)
                     and self._closing(track, min_age)
                     and not self._clipped(track)
@@ -387,7 +386,6 @@ class CollisionWarner:
             count = self._previous_streak(track) + 1 if reason else 0
             streak[track.track_id] = count
             ttc = 1.0 / track.expansion_rate if track.expansion_rate > 0 else None
-            in_path = track.missed == 0 and self._in_gate(track) and self._towards(track)
             assessments.append(
                 TargetAssessment(
                     track.track_id,

@@ -140,7 +140,15 @@ def _foreground(params: ForegroundParams, earlier: dict[str, Any]) -> StageRunne
 
 
 def _regions(params: RegionSynthesisParams, earlier: dict[str, Any]) -> StageRunner:
-    return lambda ctx: synthesize_regions(ctx.results["foreground"].boxes, params.at_width(ctx.gray.shape[1]))
+    scaled: dict[int, RegionSynthesisParams] = {}
+
+    def run(ctx: FrameContext) -> Any:
+        width = ctx.gray.shape[1]
+        if width not in scaled:
+            scaled[width] = params.at_width(width)
+        return synthesize_regions(ctx.results["foreground"].boxes, scaled[width])
+
+    return run
 
 
 def _tracking(params: TrackerParams, earlier: dict[str, Any]) -> StageRunner:
