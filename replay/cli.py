@@ -198,20 +198,22 @@ def _run(args: argparse.Namespace) -> int:
         raise InputError(variants[0].source, f"two variants share a name: {', '.join(names)}")
     for variant in variants:
         Pipeline(variant)  # checks every stage table: bad configuration fails before any output
+    if (
+        args.spawn
+        and sys.platform.startswith("linux")
+        and not (os.environ.get("DISPLAY") or os.environ.get("WAYLAND_DISPLAY"))
+    ):
+        print(
+            "replay: error: --spawn needs a display (no DISPLAY or WAYLAND_DISPLAY); "
+            "use --serve-web, or open the .rrd on a machine with one",
+            file=sys.stderr,
+        )
+        return 2
     recordings = [open_recording(p, args.camera) for p in paths]  # so does bad input
     if args.output is not None and len(recordings) > 1 and args.output.suffix == ".rrd":
         raise InputError(args.output, "several recordings need an output folder, not one .rrd file")
     live = None
     if args.spawn:
-        if sys.platform.startswith("linux") and not (
-            os.environ.get("DISPLAY") or os.environ.get("WAYLAND_DISPLAY")
-        ):
-            print(
-                "replay: error: --spawn needs a display (no DISPLAY or WAYLAND_DISPLAY); "
-                "use --serve-web, or open the .rrd on a machine with one",
-                file=sys.stderr,
-            )
-            return 2
         live = LiveSink("spawn")
     elif args.serve_web:
         live = LiveSink("serve-web")

@@ -90,8 +90,11 @@ def _camera_from_calibration(message: Any, schema: str, mount: dict[str, str]) -
 class McapRecording:
     """A drive stored in MCAP. Reads the summary up front, frames lazily."""
 
-    def __init__(self, path: str | Path, camera_file: str | Path | None = None) -> None:
+    def __init__(
+        self, path: str | Path, camera_file: str | Path | None = None, topic: str | None = None
+    ) -> None:
         self.path = Path(path)
+        self._wanted_topic = topic
         self.name = self.path.stem
         try:
             with open(self.path, "rb") as stream:

@@ -7,32 +7,11 @@ from pathlib import Path
 
 import cv2
 
-from replay.camera_toml import load_camera_toml
+from replay.camera_files import choose_camera
 from replay.errors import InputError
-from replay.frames import Frame
-from stages.camera import CameraModel
+from replay.frames import Frame, ReadProblems, TopicInfo
 
 IMAGE_SUFFIXES = {".jpg", ".jpeg", ".png", ".bmp"}
-# Without calibration we assume the shared clips' plausible front camera (60 degree horizontal
-# field of view, 1.2 m high, level) and mark every value as an estimate.
-_ESTIMATED = ("fx", "fy", "cx", "cy", "mounting_height_m", "pitch_rad")
-
-
-def default_camera(width: int, height: int) -> CameraModel:
-    return CameraModel.from_fov(width, height, 60.0, mounting_height_m=1.2, estimated=_ESTIMATED)
-
-
-def _camera_for(path: Path, camera_file: str | Path | None, width: int, height: int) -> CameraModel:
-    if camera_file is None:
-        sidecar = path.with_suffix(".toml") if path.is_file() else path / "camera.toml"
-        camera_file = sidecar if sidecar.is_file() else None
-    camera = load_camera_toml(camera_file) if camera_file is not None else default_camera(width, height)
-    if (camera.width, camera.height) != (width, height):
-        raise InputError(
-            camera_file or path,
-            f"camera model is {camera.width}x{camera.height} but the images are {width}x{height}",
-        )
-    return camera
 
 
 class VideoRecording:
@@ -50,7 +29,14 @@ class VideoRecording:
         self.frame_count: int | None = count if count > 0 else None
         self.has_ground_truth = False
         capture.release()
-        self.camera = _camera_for(self.path, camera_file, image.shape[1], image.shape[0])
+        self.format_name = f"video ({self.path.suffix.lstrip('.').lower()})"
+        self.topics: list[TopicInfo] = []
+        self.image_topic: str | None = None
+        self.duration_s = self.frame_count / self.fps if self.frame_count else None
+        self.problems = ReadProblems()
+        self.camera, self.camera_source = choose_camera(
+            self.path, camera_file, None, "", image.shape[1], image.shape[0]
+        )
 
     def _open(self) -> cv2.VideoCapture:
         if not self.path.is_file():
@@ -92,7 +78,14 @@ class ImageFolderRecording:
         self.fps = fps
         self.frame_count: int | None = len(self._files)
         self.has_ground_truth = False
-        self.camera = _camera_for(self.path, camera_file, first.shape[1], first.shape[0])
+        self.format_name = "image folder"
+        self.topics: list[TopicInfo] = []
+        self.image_topic: str | None = None
+        self.duration_s = len(self._files) / fps
+        self.problems = ReadProblems()
+        self.camera, self.camera_source = choose_camera(
+            self.path, camera_file, None, "", first.shape[1], first.shape[0]
+        )
 
     def frames(self, start: int = 0, stop: int | None = None) -> Iterator[Frame]:
         for index, file in enumerate(self._files[start:stop], start=start):
