@@ -57,7 +57,10 @@ def load_camera_toml(path: str | Path) -> CameraModel:
     return camera_from_dict(data["camera"], path)
 
 
-def save_camera_toml(camera: CameraModel, path: str | Path, comment: str = "") -> None:
+def camera_toml_text(camera: CameraModel, comment: str = "") -> str:
     text = tomli_w.dumps({"camera": camera_to_dict(camera)})
-    header = "".join(f"# {line}\n" for line in comment.splitlines())
-    Path(path).write_text(header + text)
+    return "".join(f"# {line}\n" for line in comment.splitlines()) + text
+
+
+def save_camera_toml(camera: CameraModel, path: str | Path, comment: str = "") -> None:
+    Path(path).write_text(camera_toml_text(camera, comment))

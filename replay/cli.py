@@ -64,7 +64,18 @@ def build_parser() -> argparse.ArgumentParser:
         metavar="A:B",
         help="only frames A (inclusive) to B (exclusive)",
     )
-    run.add_argument("--camera", type=Path, help="camera TOML overriding the recording's calibration")
+    run.add_argument(
+        "--camera",
+        type=Path,
+        help="camera file overriding the recording's calibration: our TOML, ROS camera_info YAML, "
+        "OpenCV FileStorage YAML/XML",
+    )
+    run.add_argument("--topic", help="the image topic to replay (default: the first, said on stderr)")
+    run.add_argument(
+        "--video",
+        action="store_true",
+        help="log the camera and stabilised frames as H.264 video (about a tenth of JPEG's size)",
+    )
     live = run.add_mutually_exclusive_group()
     live.add_argument("--spawn", action="store_true", help="also stream to a native viewer it starts")
     live.add_argument("--serve-web", action="store_true", help="also serve a web viewer on localhost")
@@ -209,7 +220,7 @@ def _run(args: argparse.Namespace) -> int:
             file=sys.stderr,
         )
         return 2
-    recordings = [open_recording(p, args.camera) for p in paths]  # so does bad input
+    recordings = [open_recording(p, args.camera, args.topic) for p in paths]  # so does bad input
     if args.output is not None and len(recordings) > 1 and args.output.suffix == ".rrd":
         raise InputError(args.output, "several recordings need an output folder, not one .rrd file")
     live = None
@@ -241,7 +252,8 @@ def _run(args: argparse.Namespace) -> int:
                 live=live,
                 progress=progress,
                 command=["replay", *args.argv],
-                camera_toml=args.camera.read_text() if args.camera is not None else None,
+                camera_toml=_camera_text(args.camera),
+                video=args.video,
             )
         if summary.frames == 0:
             print(
@@ -255,12 +267,31 @@ def _run(args: argparse.Namespace) -> int:
             + (f"\n  live at: {summary.live_url}" if summary.live_url else ""),
             file=sys.stderr,
         )
+        if recording.problems:
+            print(
+                f"  {len(recording.problems)} read problem(s) in {recording.path}, skipped: "
+                + "; ".join(recording.problems.messages[:3])
+                + (" ..." if len(recording.problems) > 3 else ""),
+                file=sys.stderr,
+            )
         if summary.score is not None:
             print(_markers_text(summary.score), file=sys.stderr)
         if summary.interrupted:
             status = 130
             break
     return status
+
+
+def _camera_text(camera: Path | None) -> str | None:
+    """The --camera file as our TOML, for the run's manifest (any supported format is accepted)."""
+    if camera is None:
+        return None
+    if camera.suffix.lower() == ".toml":
+        return camera.read_text()
+    from replay.camera_files import load_camera_file
+    from replay.camera_toml import camera_toml_text
+
+    return camera_toml_text(load_camera_file(camera), f"from {camera.name}")
 
 
 def _markers_text(score: object) -> str:
@@ -377,7 +408,7 @@ def _report(args: argparse.Namespace) -> int:
         command=["replay", *args.argv],
         note=args.note,
         report_frames=(start, stop),
-        camera_toml=args.camera.read_text() if args.camera is not None else None,
+        camera_toml=_camera_text(args.camera),
     )
     size = output.stat().st_size / 2**20
     print(

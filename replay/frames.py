@@ -56,7 +56,8 @@ class ReadProblems:
     messages: list[str] = field(default_factory=list)
 
     def add(self, message: str) -> None:
-        self.messages.append(message)
+        if message not in self.messages:  # one damage, one entry, however often it is read past
+            self.messages.append(message)
 
     def __len__(self) -> int:
         return len(self.messages)

@@ -16,8 +16,9 @@ import cv2
 import numpy as np
 import rerun as rr
 
-from replay.frames import Frame
+from replay.frames import Frame, VideoSample
 from replay.ground_truth import GroundTruth
+from replay.video_encode import H264Encoder
 
 JPEG_QUALITY = 85
 INLIER_COLOUR = (80, 220, 80)
@@ -42,6 +43,70 @@ def log_camera(rec: rr.RecordingStream, frame: Frame) -> None:
     """The camera frame, compressed: the source's JPEG when it has one, else encoded here."""
     jpeg = frame.jpeg if frame.jpeg is not None else encode_jpeg(frame.image)
     rec.log("/camera", rr.EncodedImage(contents=jpeg, media_type="image/jpeg"))
+
+
+RERUN_CODECS = {"h264": rr.VideoCodec.H264, "h265": rr.VideoCodec.H265}
+
+
+class ImageStreams:
+    """Logs the frames of each image entity (the camera, stabilised frames) in one of three ways,
+    chosen at its first frame and kept for the run:
+
+    - the recording's own H.264/H.265 packets as ``rr.VideoStream`` samples, when its frames
+      carry them and the first one is a keyframe (no re-encoding; a range that starts mid-GOP
+      falls back to the next two ways, since the viewer cannot decode without the keyframe);
+    - H.264 encoded here (``video=True``, ``replay run --video``): a tenth of the JPEG size;
+    - JPEG per frame (the default): the source's own JPEG bytes when it has them.
+
+    The viewer decodes VideoStream with the platform's decoder: the web viewer through the
+    browser's WebCodecs, the native viewer through an ``ffmpeg`` executable on PATH for H.264
+    and H.265.
+    """
+
+    def __init__(self, rec: rr.RecordingStream, video: bool = False, fps: float = 30.0) -> None:
+        self.rec = rec
+        self.video = video
+        self.fps = fps
+        self._mode: dict[str, str] = {}
+        self._encoders: dict[str, H264Encoder] = {}
+
+    def log(
+        self, path: str, image: np.ndarray, jpeg: bytes | None = None, sample: VideoSample | None = None
+    ) -> None:
+        mode = self._mode.get(path)
+        if mode is None:
+            mode = self._start(path, image, sample)
+        if mode == "passthrough" and sample is not None:
+            self.rec.log(path, rr.VideoStream.from_fields(sample=sample.data, is_keyframe=sample.is_keyframe))
+        elif mode == "encode":
+            for packet in self._encoders[path].encode(image):
+                self.rec.log(
+                    path, rr.VideoStream.from_fields(sample=packet.data, is_keyframe=packet.is_keyframe)
+                )
+        else:
+            contents = jpeg if jpeg is not None else encode_jpeg(image)
+            self.rec.log(path, rr.EncodedImage(contents=contents, media_type="image/jpeg"))
+
+    def _start(self, path: str, image: np.ndarray, sample: VideoSample | None) -> str:
+        if sample is not None and sample.is_keyframe:
+            mode = "passthrough"
+            self.rec.log(path, rr.VideoStream(codec=RERUN_CODECS[sample.codec]), static=True)
+        elif self.video:
+            mode = "encode"
+            self._encoders[path] = H264Encoder(image.shape[1], image.shape[0], self.fps)
+            self.rec.log(path, rr.VideoStream(codec=rr.VideoCodec.H264), static=True)
+        else:
+            mode = "jpeg"
+        self._mode[path] = mode
+        return mode
+
+    def close(self) -> None:
+        """Packets an encoder still holds (none with zero latency, but an encoder may)."""
+        for path, encoder in self._encoders.items():
+            for packet in encoder.flush():
+                self.rec.log(
+                    path, rr.VideoStream.from_fields(sample=packet.data, is_keyframe=packet.is_keyframe)
+                )
 
 
 def series_style(rec: rr.RecordingStream, path: str, name: str, **style: Any) -> None:
@@ -144,6 +209,13 @@ def log_result(result: Any, rec: rr.RecordingStream, prefix: str) -> None:
 
 
 @singledispatch
+def frame_images(result: Any) -> dict[str, np.ndarray]:
+    """Whole frames in a result (``{"frame": stabilised}``), logged under its prefix by the run's
+    ``ImageStreams`` (JPEG or video), not by ``log_result``."""
+    return {}
+
+
+@singledispatch
 def event_state(result: Any) -> tuple[object, str, str] | None:
     """(state, text, level) of a result whose state changes deserve a line in the events log."""
     return None
@@ -156,12 +228,15 @@ class ResultLogger:
     recording, so the stateless ``log_result`` functions stay pure mappings.
     """
 
-    def __init__(self, rec: rr.RecordingStream) -> None:
+    def __init__(self, rec: rr.RecordingStream, images: ImageStreams | None = None) -> None:
         self.rec = rec
+        self.images = images if images is not None else ImageStreams(rec)
         self._last: dict[str, object] = {}
 
     def log(self, prefix: str, result: Any) -> None:
         log_result(result, self.rec, prefix)
+        for name, image in frame_images(result).items():
+            self.images.log(f"{prefix}/{name}", image)
         state = event_state(result)
         if state is not None:
             value, text, level = state

@@ -23,8 +23,8 @@ from replay.markers_log import log_markers, marker_views
 from replay.pipeline import Pipeline
 from replay.rerun_log import (
     GroundTruthLogger,
+    ImageStreams,
     ResultLogger,
-    log_camera,
     log_ground_truth_styles,
     set_frame_time,
 )
@@ -148,11 +148,14 @@ def run_recording(
     note: str = "",
     report_frames: tuple[int, int] | None = None,
     camera_toml: str | None = None,
+    video: bool = False,
 ) -> RunSummary:
     """Replay ``recording`` through every variant, logging frames, ground truth and stage results,
     the run's manifest (``replay.manifest``) and, at the end, its markers (``replay.markers``).
 
     Ctrl-C or SIGTERM stops early and still finishes a readable .rrd of the frames processed.
+    ``video`` logs the camera and the stabilised frames as H.264 ``VideoStream`` instead of JPEG
+    (a recording's own H.264/H.265 packets are passed through either way).
     """
     # Builds and checks every stage before any output.
     pipelines = [Pipeline(v, recording.camera) for v in variants]
@@ -188,7 +191,8 @@ def run_recording(
     for pipeline in pipelines:
         pipeline.stack.log_static(rec, pipeline.variant.name, pipeline.stage_names)
     truth_logger = GroundTruthLogger()
-    result_logger = ResultLogger(rec)
+    images = ImageStreams(rec, video=video, fps=recording.fps or 30.0)
+    result_logger = ResultLogger(rec, images)
     count = 0
     interrupted = False
     began = time.perf_counter()
@@ -199,7 +203,7 @@ def run_recording(
                     interrupted = True
                     break
                 set_frame_time(rec, frame)
-                log_camera(rec, frame)
+                images.log("/camera", frame.image, frame.jpeg, frame.video)
                 if count == 0 and "width" not in manifest.extra:
                     manifest.extra.update(width=frame.image.shape[1], height=frame.image.shape[0])
                     _log_manifest(rec, manifest)
@@ -219,6 +223,7 @@ def run_recording(
         interrupted = True
     finally:
         seconds = time.perf_counter() - began
+        images.close()
         rec.flush()
         score = None
         if count:

@@ -11,8 +11,8 @@ from replay.rerun_log import (
     INLIER_COLOUR,
     OUTLIER_COLOUR,
     WARNING_COLOURS,
-    encode_jpeg,
     event_state,
+    frame_images,
     log_result,
     series_style,
     xyxy_boxes,
@@ -130,9 +130,13 @@ def _(result: GlobalMotion, rec: rr.RecordingStream, prefix: str) -> None:
     rec.log(f"{prefix}/inlier_cells", rr.Scalars(float(result.inliers.sum())))
 
 
+@frame_images.register
+def _(result: Stabilized) -> dict[str, np.ndarray]:
+    return {"frame": result.frame}
+
+
 @log_result.register
 def _(result: Stabilized, rec: rr.RecordingStream, prefix: str) -> None:
-    rec.log(f"{prefix}/frame", rr.EncodedImage(contents=encode_jpeg(result.frame), media_type="image/jpeg"))
     for name, value in (
         ("compensation", result.compensation),
         ("cumulative_offset", result.cumulative_offset),
