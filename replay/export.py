@@ -10,7 +10,10 @@ Topics:
   frame (empty where nothing is drawn, so Foxglove clears the last boxes) with every Boxes2D (closed
   LINE_LOOP), LineStrips2D (LINE_STRIP), Points2D (POINTS) and Arrows2D (LINE_LIST) under that
   prefix, in the camera's pixel coordinates as logged, labels as TextAnnotations. Each annotation's
-  ``metadata`` holds ``entity`` = the Rerun entity path it came from.
+  ``metadata`` holds ``entity`` = the Rerun entity path it came from. Each frame holds what the
+  viewer shows there (latest-at: the last value logged at or before it, nothing after a Clear);
+  labels Rerun hides (``show_labels`` off) stay hidden. Seed 000's targets, which Rerun draws over
+  the stabilised frame whose coordinates they are in, land on the raw camera here (a few px off).
 - every Scalars entity: its own topic (the entity path), JSON ``{"value": float}`` (null for NaN or
   infinity, which JSON cannot write).
 - every TextLog entity (events, markers): foxglove.Log on the entity path.
@@ -484,7 +487,9 @@ def _row_time(row: dict[str, Any], times: dict[int, int]) -> int | None:
     if _present(f) and int(f) in times:
         return times[int(f)]
     t = row.get("time")
-    return int(np.datetime64(t, "ns").astype(np.int64)) if _present(t) and t is not None else None
+    if t is None or t != t:  # null, or NaT (the only value unequal to itself)
+        return None
+    return int(np.datetime64(t, "ns").astype(np.int64))
 
 
 def _json_number(value: float) -> float | None:
@@ -506,21 +511,17 @@ def scalar_messages(store: Any, entity: str, times: dict[int, int]) -> Iterator[
 
 
 def log_messages(store: Any, entity: str, times: dict[int, int]) -> Iterator[tuple[int, Log]]:
+    """(time ns, foxglove.Log) of each line the entity logged, its level mapped to Foxglove's."""
     for row in _logged_rows(store, entity):
         texts = _cell(row, entity, "TextLog:text")
         t = _row_time(row, times)
-        if texts is None or not len(texts) or t is None:
+        if texts is None or t is None:
             continue
-        level = _clamped(_cell(row, entity, "TextLog:level"), 0)
-        yield (
-            t,
-            Log(
-                timestamp=_timestamp(t),
-                level=LOG_LEVELS.get(str(level).upper(), Log.UNKNOWN) if level is not None else Log.INFO,
-                message=str(texts[0]),
-                name=entity,
-            ),
-        )
+        levels = _cell(row, entity, "TextLog:level")
+        for i, text in enumerate(texts):
+            level = _clamped(levels, i)
+            mapped = LOG_LEVELS.get(str(level).upper(), Log.UNKNOWN) if level is not None else Log.INFO
+            yield t, Log(timestamp=_timestamp(t), level=mapped, message=str(text), name=entity)
 
 
 # --- writing ----------------------------------------------------------------------------------
@@ -539,9 +540,10 @@ class _Channels:
         name = message_type.DESCRIPTOR.full_name
         if name not in self._schemas:
             self._schemas[name] = register_schema(self._writer, message_type)
-        self._channels.setdefault(
-            topic, self._writer.register_channel(topic, MessageEncoding.Protobuf, self._schemas[name])
-        )
+        if topic not in self._channels:
+            self._channels[topic] = self._writer.register_channel(
+                topic, MessageEncoding.Protobuf, self._schemas[name]
+            )
 
     def json(self, topic: str) -> None:
         name = str(SCALAR_SCHEMA["title"])
@@ -549,9 +551,10 @@ class _Channels:
             self._schemas[name] = self._writer.register_schema(
                 name, SchemaEncoding.JSONSchema, json.dumps(SCALAR_SCHEMA).encode()
             )
-        self._channels.setdefault(
-            topic, self._writer.register_channel(topic, MessageEncoding.JSON, self._schemas[name])
-        )
+        if topic not in self._channels:
+            self._channels[topic] = self._writer.register_channel(
+                topic, MessageEncoding.JSON, self._schemas[name]
+            )
 
     def write(self, message: _Pending) -> None:
         seq = self._sequence[message.topic]
@@ -586,9 +589,11 @@ def _series_pending(
             channels.json(entity)
             pending += [_Pending(t, rank, entity, data) for t, data in scalar_messages(store, entity, times)]
         if "TextLog" in archetypes[entity]:
-            channels.protobuf(entity, Log)
+            # A topic has one schema: an entity with both scalars and text puts its text beside.
+            topic = f"{entity}/log" if "Scalars" in archetypes[entity] else entity
+            channels.protobuf(topic, Log)
             pending += [
-                _Pending(t, rank + 1, entity, m.SerializeToString())
+                _Pending(t, rank + 1, topic, m.SerializeToString())
                 for t, m in log_messages(store, entity, times)
             ]
     return pending
