@@ -13,7 +13,7 @@ from collections.abc import Callable, Iterator, Sequence
 from contextlib import contextmanager
 from pathlib import Path
 
-from replay import cascade_cli
+from replay import cascade_cli, export_cli
 from replay.errors import InputError
 
 BUNDLED_RECORDINGS = Path(__file__).resolve().parent.parent / "recordings"
@@ -161,6 +161,7 @@ def build_parser() -> argparse.ArgumentParser:
         "--frames", type=_frame_range, default=(0, None), metavar="A:B", help="only frames A to B"
     )
     cascade_cli.add_commands(commands)
+    export_cli.add_commands(commands)
     return parser
 
 
@@ -185,6 +186,8 @@ def main(argv: Sequence[str] | None = None) -> int:
             return _report(args)
         if command == "sweep":
             return _sweep(args)
+        if command in export_cli.COMMANDS:
+            return export_cli.run(args)
         if command in cascade_cli.COMMANDS:
             return cascade_cli.run(args)
         return _import(args)
