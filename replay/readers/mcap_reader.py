@@ -213,7 +213,12 @@ class McapRecording:
                     jpeg = data
             else:
                 image = decode_raw(
-                    bytes(message.data), message.width, message.height, message.step, message.encoding
+                    bytes(message.data),
+                    message.width,
+                    message.height,
+                    message.step,
+                    message.encoding,
+                    is_bigendian=bool(getattr(message, "is_bigendian", False)),
                 )
         except ValueError as exc:
             raise InputError(self.path, f"frame {index} on {self.image_topic}: {exc}") from None
