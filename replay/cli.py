@@ -97,6 +97,10 @@ def build_parser() -> argparse.ArgumentParser:
     imp.add_argument("--camera", type=Path, help="camera TOML (default: sidecar or a 60 degree estimate)")
     imp.add_argument("-o", "--output", type=Path, required=True)
     imp.add_argument("--frames", type=_frame_range, default=(0, None), metavar="A:B")
+    info = commands.add_parser("info", help="what a recording holds: topics, frames, camera, damage")
+    info.add_argument("recordings", nargs="+", type=Path)
+    info.add_argument("--camera", type=Path, help="camera file, as for run")
+    info.add_argument("--topic", help="the image topic, as for run")
     ev = commands.add_parser("eval", help="score runs or recordings against the truth or labels")
     ev.add_argument("inputs", nargs="+", type=Path, help=".rrd runs, or recordings (run first)")
     ev.add_argument(
@@ -180,6 +184,8 @@ def main(argv: Sequence[str] | None = None) -> int:
             return _synth(args)
         if command == "eval":
             return _eval(args)
+        if command == "info":
+            return _info(args)
         if command == "compare":
             return _compare(args)
         if command == "report":
@@ -324,6 +330,15 @@ def _progress_bar(total: int | None, label: str, disabled: bool) -> Iterator[Cal
         leave=False,
     ) as bar:
         yield lambda count: bar.update(count - bar.n)
+
+
+def _info(args: argparse.Namespace) -> int:
+    from replay.info import describe
+    from replay.readers import open_recording
+
+    texts = [describe(open_recording(p, args.camera, args.topic)) for p in args.recordings]
+    print("\n\n".join(texts))
+    return 0
 
 
 def _eval(args: argparse.Namespace) -> int:

@@ -119,8 +119,39 @@ def test_real_viewer_shows_every_view(
     frames: str,
     frame: int,
 ) -> None:
+    _check_run(viewer, tmp_path, name, drive, variants, frames, frame)
+
+
+@pytest.mark.skipif(shutil.which("ffmpeg") is None, reason="the native viewer decodes H.264 with ffmpeg")
+def test_real_viewer_decodes_the_video_camera(viewer, tmp_path: Path) -> None:  # type: ignore[no-untyped-def]
+    """``replay run --video``: the camera and stabilised frames as H.264 VideoStream, drawn by
+    the real viewer (which needs an ``ffmpeg`` executable for H.264; .ci/run installs it)."""
+    _check_run(
+        viewer, tmp_path, "video", "synth_shaky.mcap", ("original", "improved"), "0:40", 35, ["--video"]
+    )
+
+
+def _check_run(  # type: ignore[no-untyped-def]
+    viewer,
+    tmp_path: Path,
+    name: str,
+    drive: str,
+    variants: tuple[str, ...],
+    frames: str,
+    frame: int,
+    extra: list[str] | None = None,
+) -> None:
     rrd = tmp_path / f"{name}.rrd"
-    argv = ["run", str(RECORDINGS / drive), "--frames", frames, "-o", str(rrd), "--no-progress"]
+    argv = [
+        "run",
+        str(RECORDINGS / drive),
+        "--frames",
+        frames,
+        "-o",
+        str(rrd),
+        "--no-progress",
+        *(extra or []),
+    ]
     for variant in variants:
         argv += ["--variant", variant]
     assert replay_main(argv) == 0
