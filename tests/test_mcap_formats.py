@@ -186,6 +186,26 @@ def test_video_that_starts_mid_gop_waits_for_a_keyframe(tmp_path: Path) -> None:
         assert np.abs(frame.image.astype(int) - pattern(frame.index + 3)).mean() < 6.0
 
 
+def test_a_packet_that_does_not_decode_is_skipped_and_said(tmp_path: Path) -> None:
+    path = tmp_path / "garbled.mcap"
+    packets = encode_stream("libx264")
+    packets[5] = bytes(np.random.default_rng(0).integers(0, 256, 200, dtype=np.uint8))
+    with foxglove_file(path) as context:
+        channel = CompressedVideoChannel("/cam/video", context=context)
+        for i, packet in enumerate(packets):
+            channel.log(
+                CompressedVideo(timestamp=timestamp(stamp(i)), data=packet, format="h264"), log_time=stamp(i)
+            )
+    recording = open_recording(path)
+    frames = list(recording.frames())
+    assert [f.index for f in frames] == [i for i in range(FRAMES) if i != 5]
+    (problem,) = recording.problems.messages
+    assert problem.startswith("packet 5 does not decode")
+    # The pictures after it still match their frames (the decoder conceals what 5 would have changed).
+    for frame in frames:
+        assert np.abs(frame.image.astype(int) - pattern(frame.index)).mean() < 8.0, frame.index
+
+
 def test_two_cameras_first_by_default_and_topic_picks(tmp_path: Path, capsys: pytest.CaptureFixture) -> None:
     path = tmp_path / "two.mcap"
     with foxglove_file(path) as context:

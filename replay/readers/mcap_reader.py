@@ -547,6 +547,7 @@ class VideoPackets:
             # Packets that never gave a picture before this one are dropped: no frame to show.
             for stale in [i for i in self.waiting if i < picture.index]:
                 del self.waiting[stale]
+                self.failures.append(f"packet {stale} gave no picture")
             yield Frame(picture.index, stamp, picture.image, ground_truth=truth, video=sample)
 
     def report(self, problems: ReadProblems, report: bool) -> None:
