@@ -10,14 +10,13 @@ from typing import Any
 import tomli_w
 
 from replay.errors import InputError
+from replay.param_check import check_fields
 from stages.camera import CameraModel
 
 if sys.version_info >= (3, 11):
     import tomllib
 else:  # pragma: no cover
     import tomli as tomllib
-
-_FIELDS = {f.name for f in dataclasses.fields(CameraModel)}
 
 
 def camera_to_dict(camera: CameraModel) -> dict[str, Any]:
@@ -28,11 +27,9 @@ def camera_to_dict(camera: CameraModel) -> dict[str, Any]:
 
 
 def camera_from_dict(data: dict[str, Any], source: str | Path) -> CameraModel:
-    unknown = sorted(set(data) - _FIELDS)
-    if unknown:
-        raise InputError(
-            source, f"unknown camera field(s) {', '.join(unknown)}; known: {', '.join(sorted(_FIELDS))}"
-        )
+    problem = check_fields(CameraModel, data)
+    if problem is not None:
+        raise InputError(source, f"[camera] {problem}")
     try:
         values = dict(data)
         for key in ("distortion", "estimated"):

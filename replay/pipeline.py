@@ -55,8 +55,9 @@ class Pipeline:
                 runner = definition.build(
                     params, {**self._params, "_camera": camera, "_source": variant.source}
                 )
-            except ValueError as exc:
-                raise InputError(variant.source, f"[{stage}] {exc}") from None
+            except (ValueError, TypeError, KeyError, ZeroDivisionError, OverflowError) as exc:
+                # A combination the dataclass alone cannot judge (with the camera, or an earlier stage).
+                raise InputError(variant.source, f"[{stage}] {type(exc).__name__}: {exc}") from None
             self._params[stage] = params
             self.stages.append((stage, runner))
 

@@ -10,7 +10,6 @@ A bare name (``original``) refers to a file bundled in ``replay/variants/``.
 
 from __future__ import annotations
 
-import dataclasses
 import re
 import sys
 from dataclasses import dataclass
@@ -18,6 +17,7 @@ from pathlib import Path
 from typing import Any
 
 from replay.errors import InputError
+from replay.param_check import check_fields
 
 if sys.version_info >= (3, 11):
     import tomllib
@@ -79,14 +79,13 @@ def load_variant(spec: str | Path) -> Variant:
 
 
 def build_params(params_type: type, values: dict[str, Any], source: Path, stage: str) -> Any:
-    """A stage's parameter dataclass from its TOML table, with one-line errors for bad keys."""
-    known = {f.name for f in dataclasses.fields(params_type)}
-    unknown = sorted(set(values) - known)
-    if unknown:
-        raise InputError(
-            source, f"[{stage}] unknown parameter(s) {', '.join(unknown)}; known: {', '.join(sorted(known))}"
-        )
+    """A stage's parameter dataclass from its TOML table, checked first (``replay.param_check``:
+    unknown keys with the closest name, types, finite and non-negative numbers), then by the
+    dataclass itself; every problem is one line naming the file and the table."""
+    problem = check_fields(params_type, values, f"[{stage}] ")
+    if problem is not None:
+        raise InputError(source, problem)
     try:
         return params_type(**values)
-    except (TypeError, ValueError) as exc:
+    except (TypeError, ValueError, ZeroDivisionError, OverflowError) as exc:
         raise InputError(source, f"[{stage}] {exc}") from None

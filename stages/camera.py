@@ -37,6 +37,16 @@ class CameraModel:
     estimated: tuple[str, ...] = field(default=())
 
     def __post_init__(self) -> None:
+        numbers = {"fx": self.fx, "fy": self.fy, "cx": self.cx, "cy": self.cy, "pitch_rad": self.pitch_rad}
+        numbers["mounting_height_m"] = self.mounting_height_m
+        for name, value in [
+            *numbers.items(),
+            *((f"distortion[{i}]", k) for i, k in enumerate(self.distortion)),
+        ]:
+            if not np.isfinite(value):
+                raise ValueError(f"{name} must be a finite number, got {value}")
+        if self.mounting_height_m <= 0:
+            raise ValueError(f"mounting_height_m must be positive, got {self.mounting_height_m}")
         if self.width <= 0 or self.height <= 0:
             raise ValueError(f"image size must be positive, got {self.width}x{self.height}")
         if self.fx <= 0 or self.fy <= 0:

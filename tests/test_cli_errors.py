@@ -60,7 +60,7 @@ def test_bad_variant_parameter(tmp_path: Path, small_video: Path) -> None:
     variant = tmp_path / "v.toml"
     variant.write_text('name = "v"\n[global_motion]\nsigma = 2.0\n')
     result = run_cli("run", str(small_video), "--variant", str(variant), "-o", str(tmp_path / "x.rrd"))
-    _assert_one_line_error(result, variant, "unknown parameter(s) sigma")
+    _assert_one_line_error(result, variant, "unknown key 'sigma' (did you mean 'sigma_h'?)")
     variant.write_text('name = "v"\n[global_motion]\nr = 5\n')
     result = run_cli("run", str(small_video), "--variant", str(variant), "-o", str(tmp_path / "x.rrd"))
     _assert_one_line_error(result, variant, "perfect square")

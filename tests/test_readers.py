@@ -225,7 +225,7 @@ def test_camera_toml_round_trip_with_distortion(tmp_path: Path) -> None:
     save_camera_toml(camera, tmp_path / "c.toml", comment="test")
     assert load_camera_toml(tmp_path / "c.toml") == camera
     (tmp_path / "bad.toml").write_text("[camera]\nwidth = 10\nfocal = 3\n")
-    with pytest.raises(InputError, match="unknown camera field"):
+    with pytest.raises(InputError, match="unknown key .focal."):
         load_camera_toml(tmp_path / "bad.toml")
 
 
