@@ -21,7 +21,13 @@ from replay.errors import InputError
 from replay.manifest import PROPERTY, RunManifest, VariantInfo
 
 TRUTH_PROPERTY = "ground_truth"
-IMAGE_COMPONENTS = ["EncodedImage:blob", "EncodedDepthImage:blob", "Image:buffer", "DepthImage:buffer"]
+IMAGE_COMPONENTS = [
+    "EncodedImage:blob",
+    "EncodedDepthImage:blob",
+    "Image:buffer",
+    "DepthImage:buffer",
+    "VideoStream:sample",  # replay run --video, or a recording's own H.264
+]
 
 
 def _load_store(path: Path, contents: list[str] | None = None, keep_images: bool = False) -> Any:

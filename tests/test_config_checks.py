@@ -106,3 +106,24 @@ def test_missing_camera_keys_and_signed_fields() -> None:
 def test_closest_name() -> None:
     assert closest("sigma_a", ["sigma_A", "sigma_h"]) == " (did you mean 'sigma_A'?)"
     assert closest("zzzz", ["sigma_A"]) == ""
+
+
+def test_no_code_runs_from_input_files() -> None:
+    """Input files are data: no eval / exec, no pickle (nor np.load with pickles, nor yaml.load
+    with its object tags) anywhere in the package, the scripts or the benchmarks."""
+    import re
+
+    from tests.conftest import ROOT
+
+    forbidden = re.compile(
+        r"\beval\(|\bexec\(|\bimport pickle\b|\bpickle\.|allow_pickle\s*=\s*True|\byaml\.load\(|\bjoblib\b"
+        r"|\bmarshal\.loads\("
+    )
+    hits = [
+        f"{path.relative_to(ROOT)}:{number}: {line.strip()}"
+        for folder in ("replay", "stages", "scripts", "bench")
+        for path in sorted((ROOT / folder).rglob("*.py"))
+        for number, line in enumerate(path.read_text().splitlines(), start=1)
+        if forbidden.search(line)
+    ]
+    assert not hits, hits
