@@ -122,6 +122,17 @@ def build_parser() -> argparse.ArgumentParser:
     ev.add_argument("--json", type=Path, help="write the rows and totals as JSON")
     ev.add_argument("--plot", type=Path, metavar="DIR", help="write PNG plots (matplotlib)")
     ev.add_argument("--keep", type=Path, metavar="DIR", help="keep the runs of recordings here")
+    batch = commands.add_parser("batch", help="many drives through variants on Ray, one aggregate table")
+    batch.add_argument("inputs", nargs="+", type=Path, help="recordings, or folders of them")
+    batch.add_argument(
+        "-o", "--output", type=Path, required=True, help="folder for the .rrd files and tables"
+    )
+    batch.add_argument("--variant", action="append", dest="variants", metavar="FILE")
+    batch.add_argument("--labels", type=Path, action="append", default=[], metavar="FILE")
+    batch.add_argument("--workers", type=int, help="local Ray workers (default: one per core)")
+    batch.add_argument("--address", help="an existing Ray cluster (ray://HOST:PORT or auto)")
+    batch.add_argument("--frames", type=_frame_range, default=(0, None), metavar="A:B")
+    batch.add_argument("--no-progress", action="store_true")
     cmp = commands.add_parser("compare", help="merge two runs of one drive into one side-by-side .rrd")
     cmp.add_argument("a", type=Path)
     cmp.add_argument("b", type=Path)
@@ -186,6 +197,8 @@ def main(argv: Sequence[str] | None = None) -> int:
             return _eval(args)
         if command == "info":
             return _info(args)
+        if command == "batch":
+            return _batch(args)
         if command == "compare":
             return _compare(args)
         if command == "report":
@@ -330,6 +343,24 @@ def _progress_bar(total: int | None, label: str, disabled: bool) -> Iterator[Cal
         leave=False,
     ) as bar:
         yield lambda count: bar.update(count - bar.n)
+
+
+def _batch(args: argparse.Namespace) -> int:
+    from replay.batch import main_text, run_batch
+
+    with _progress_bar(None, "drives", disabled=args.no_progress) as bar:
+        result = run_batch(
+            args.inputs,
+            args.output,
+            args.variants or list(DEFAULT_VARIANTS),
+            labels=args.labels,
+            workers=args.workers,
+            address=args.address,
+            frames=args.frames,
+            progress=lambda done, total: bar(done),
+        )
+    print(main_text(result, args.output), file=sys.stderr)
+    return 130 if result.interrupted else 0
 
 
 def _info(args: argparse.Namespace) -> int:
