@@ -72,6 +72,14 @@ def build_parser() -> argparse.ArgumentParser:
     )
     run.add_argument("--topic", help="the image topic to replay (default: the first, said on stderr)")
     run.add_argument(
+        "--set",
+        action="append",
+        dest="settings",
+        default=[],
+        metavar="[VARIANT:]STAGE.PARAM=VALUE",
+        help="change a parameter for this run (repeatable; without VARIANT: every variant with the stage)",
+    )
+    run.add_argument(
         "--video",
         action="store_true",
         help="log the camera and stabilised frames as H.264 video (about a tenth of JPEG's size)",
@@ -97,6 +105,17 @@ def build_parser() -> argparse.ArgumentParser:
     imp.add_argument("--camera", type=Path, help="camera TOML (default: sidecar or a 60 degree estimate)")
     imp.add_argument("-o", "--output", type=Path, required=True)
     imp.add_argument("--frames", type=_frame_range, default=(0, None), metavar="A:B")
+    tune = commands.add_parser("tune", help="re-run a slice on every save of a variant file, beside the last")
+    tune.add_argument("recording", type=Path)
+    tune.add_argument("--variant", required=True, type=Path, metavar="FILE", help="the variant file to edit")
+    tune.add_argument("--frames", type=_frame_range, default=(0, 150), metavar="A:B", help="default 0:150")
+    tune.add_argument("-o", "--output", type=Path, help="the .rrd (default out/<drive>_tune.rrd)")
+    tune.add_argument("--camera", type=Path)
+    tune.add_argument("--topic")
+    tune_live = tune.add_mutually_exclusive_group()
+    tune_live.add_argument("--spawn", action="store_true")
+    tune_live.add_argument("--serve-web", action="store_true")
+    tune_live.add_argument("--connect", metavar="URL")
     info = commands.add_parser("info", help="what a recording holds: topics, frames, camera, damage")
     info.add_argument("recordings", nargs="+", type=Path)
     info.add_argument("--camera", type=Path, help="camera file, as for run")
@@ -199,6 +218,8 @@ def main(argv: Sequence[str] | None = None) -> int:
             return _info(args)
         if command == "batch":
             return _batch(args)
+        if command == "tune":
+            return _tune(args)
         if command == "compare":
             return _compare(args)
         if command == "report":
@@ -225,12 +246,22 @@ def _run(args: argparse.Namespace) -> int:
     from replay.variants import load_variant
 
     paths = [Path(p) for p in args.recordings] or [BUNDLED_RECORDINGS / DEFAULT_RECORDING]
+    from replay.overrides import apply_settings, parse_setting
+
     variants = [load_variant(v) for v in (args.variants or list(DEFAULT_VARIANTS))]
+    variants = apply_settings(variants, [parse_setting(s) for s in args.settings])
     names = [v.name for v in variants]
     if len(set(names)) != len(names):
         raise InputError(variants[0].source, f"two variants share a name: {', '.join(names)}")
     for variant in variants:
-        Pipeline(variant)  # checks every stage table: bad configuration fails before any output
+        try:
+            Pipeline(variant)  # checks every stage table: bad configuration fails before any output
+        except InputError as exc:
+            if args.settings:
+                raise InputError(
+                    exc.path, f"{exc.problem} (with --set {' --set '.join(args.settings)})"
+                ) from None
+            raise
     if (
         args.spawn
         and sys.platform.startswith("linux")
@@ -343,6 +374,24 @@ def _progress_bar(total: int | None, label: str, disabled: bool) -> Iterator[Cal
         leave=False,
     ) as bar:
         yield lambda count: bar.update(count - bar.n)
+
+
+def _tune(args: argparse.Namespace) -> int:
+    from replay.readers import open_recording
+    from replay.runner import LiveSink
+    from replay.tune import tune
+
+    recording = open_recording(args.recording, args.camera, args.topic)
+    live = None
+    if args.spawn:
+        live = LiveSink("spawn")
+    elif args.serve_web:
+        live = LiveSink("serve-web")
+    elif args.connect:
+        live = LiveSink("connect", url=args.connect)
+    output = args.output or DEFAULT_OUTPUT_DIR / f"{recording.name}_tune.rrd"
+    start, stop = args.frames
+    return tune(recording, args.variant, output, start, stop, live)
 
 
 def _batch(args: argparse.Namespace) -> int:
