@@ -90,3 +90,48 @@ def test_without_ray_one_line_says_so(tmp_path: Path) -> None:
     lines = [line for line in result.stderr.splitlines() if line.strip()]
     assert result.returncode == 2 and len(lines) == 1
     assert "replay batch needs Ray: pip install -e '.[fleet]'" in lines[0]
+
+
+def test_ctrl_c_keeps_what_finished(tmp_path: Path) -> None:
+    """SIGINT mid-batch: exit 130, the finished drives in the table and skipped by the next run."""
+    import signal
+    import time
+
+    output = tmp_path / "out"
+    command = [
+        sys.executable,
+        "-m",
+        "replay",
+        "batch",
+        str(RECORDINGS),
+        "-o",
+        str(output),
+        "--workers",
+        "1",
+        "--frames",
+        "0:20",
+        "--variant",
+        "original",
+        "--no-progress",
+    ]
+    child = subprocess.Popen(command, cwd=ROOT, stderr=subprocess.PIPE, text=True)
+    deadline = time.monotonic() + 180
+    while not list(output.glob("*.json")) and time.monotonic() < deadline and child.poll() is None:
+        time.sleep(0.2)
+    assert child.poll() is None, "the batch ended before it could be interrupted"
+    child.send_signal(signal.SIGINT)
+    _, stderr = child.communicate(timeout=120)
+    assert child.returncode == 130, stderr
+    assert "interrupted" in stderr and "Traceback" not in stderr
+    finished = {p.stem for p in output.glob("*.json")}
+    with open(output / "batch.csv") as stream:
+        rows = list(csv.DictReader(stream))
+    assert 0 < len(rows) == len(finished) < len(find_drives([RECORDINGS]))
+    again = run_batch(
+        [RECORDINGS / f"{stem.rsplit('-', 1)[0]}.mcap" for stem in finished],
+        output,
+        ["original"],
+        workers=1,
+        frames=(0, 20),
+    )
+    assert again.skipped == len(finished) and again.done == 0
