@@ -12,9 +12,13 @@ import sys
 from collections.abc import Callable, Iterator, Sequence
 from contextlib import contextmanager
 from pathlib import Path
+from typing import TYPE_CHECKING
 
 from replay import cascade_cli, export_cli
 from replay.errors import InputError
+
+if TYPE_CHECKING:
+    from replay.runner import RunSummary
 
 BUNDLED_RECORDINGS = Path(__file__).resolve().parent.parent / "recordings"
 DEFAULT_RECORDING = "synth_shaky.mcap"
@@ -78,8 +82,21 @@ def build_parser() -> argparse.ArgumentParser:
     )
     live = run.add_mutually_exclusive_group()
     live.add_argument("--spawn", action="store_true", help="also stream to a native viewer it starts")
-    live.add_argument("--serve-web", action="store_true", help="also serve a web viewer on localhost")
+    live.add_argument("--serve-web", action="store_true", help="also serve a web viewer (see --bind)")
     live.add_argument("--connect", metavar="URL", help="also stream to a running viewer at URL")
+    run.add_argument(
+        "--bind",
+        default="127.0.0.1",
+        metavar="ADDR",
+        help="address --serve-web's gRPC server and web viewer listen on (default 127.0.0.1: this "
+        "machine only; 0.0.0.0 serves every network the machine is on)",
+    )
+    run.add_argument(
+        "--port", type=int, default=9876, help="gRPC port of --serve-web, viewer port of --spawn (9876)"
+    )
+    run.add_argument(
+        "--web-port", type=int, default=9090, help="HTTP port of --serve-web's web viewer (9090)"
+    )
     run.add_argument("--no-progress", action="store_true", help="no progress bar")
 
     synth = commands.add_parser("synth", help="render a synthetic drive with ground truth into MCAP")
@@ -234,9 +251,9 @@ def _run(args: argparse.Namespace) -> int:
         raise InputError(args.output, "several recordings need an output folder, not one .rrd file")
     live = None
     if args.spawn:
-        live = LiveSink("spawn")
+        live = LiveSink("spawn", port=args.port)
     elif args.serve_web:
-        live = LiveSink("serve-web")
+        live = LiveSink("serve-web", port=args.port, bind=args.bind, web_port=args.web_port)
     elif args.connect:
         live = LiveSink("connect", url=args.connect)
     status = 0
@@ -268,11 +285,11 @@ def _run(args: argparse.Namespace) -> int:
             print(
                 f"replay: warning: {recording.path}: no frames in range {start}:{stop or ''}", file=sys.stderr
             )
-        state = "interrupted after" if summary.interrupted else "replayed"
         print(
-            f"{recording.name}: {state} {summary.frames} frames through {', '.join(names)} "
+            f"{recording.name}: {_run_state(summary, start)} through {', '.join(names)} "
             f"in {summary.seconds:.1f} s ({summary.fps:.1f} fps)\n"
-            f"  wrote {summary.output}\n  open it with: rerun {summary.output}"
+            f"  wrote {summary.output}{' (partial)' if summary.interrupted else ''}\n"
+            f"  open it with: rerun {summary.output}"
             + (f"\n  live at: {summary.live_url}" if summary.live_url else ""),
             file=sys.stderr,
         )
@@ -289,6 +306,14 @@ def _run(args: argparse.Namespace) -> int:
             status = 130
             break
     return status
+
+
+def _run_state(summary: RunSummary, start: int) -> str:
+    """ "replayed N frames", or "interrupted by SIGTERM after N frames (partial: frames A-B)"."""
+    if not summary.interrupted:
+        return f"replayed {summary.frames} frames"
+    kept = f"frames {start}-{start + summary.frames - 1}" if summary.frames else "no frames"
+    return f"{summary.stop_reason or 'interrupted'} after {summary.frames} frames (partial: {kept})"
 
 
 def _camera_text(camera: Path | None) -> str | None:

@@ -54,6 +54,12 @@ class RunManifest:
     note: str = ""
     report_frames: tuple[int, int] | None = None  # a bug report's slice (the rest is settling)
     extra: dict[str, Any] = field(default_factory=dict)
+    # Whether the .rrd holds the whole range. Logged as True when the run starts and rewritten at
+    # the end, so a run killed outright (kill -9, power loss) still says it is partial. None: a run
+    # made before this was recorded.
+    partial: bool | None = None
+    frames_done: int | None = None  # frames processed, start .. start + frames_done - 1
+    stop_reason: str | None = None  # why a partial run stopped, e.g. "interrupted by SIGTERM"
 
     def to_json(self) -> str:
         return json.dumps(asdict(self), sort_keys=True)
@@ -144,6 +150,15 @@ def make_manifest(
     )
 
 
+def run_state(manifest: RunManifest) -> str:
+    """"complete, N frames" or "partial: <why>, N frames (A-B)", for people."""
+    done = manifest.frames_done or 0
+    frames = f"{done} frames" + (f" ({manifest.start}-{manifest.start + done - 1})" if done else "")
+    if not manifest.partial:
+        return f"complete, {frames}"
+    return f"partial: {manifest.stop_reason or 'stopped early'}, {frames}"
+
+
 def manifest_markdown(manifest: RunManifest) -> str:
     """The manifest for a person: what ran, on what, from which code, and how to run it again."""
     commit = manifest.commit or "not a git checkout"
@@ -159,6 +174,8 @@ def manifest_markdown(manifest: RunManifest) -> str:
     lines += [
         f"- drive: `{manifest.recording}`, frames {frames}",
     ]
+    if manifest.partial is not None:
+        lines.append(f"- state: {run_state(manifest)}")
     if manifest.report_frames is not None:
         a, b = manifest.report_frames
         lines.append(f"- reported slice: frames {a}:{b} (the frames before it let the stages settle)")

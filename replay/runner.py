@@ -4,12 +4,14 @@ from __future__ import annotations
 
 import hashlib
 import json
+import shutil
 import signal
+import subprocess
 import sys
 import time
 from collections.abc import Callable, Iterator
 from contextlib import contextmanager
-from dataclasses import dataclass
+from dataclasses import dataclass, replace
 from pathlib import Path
 from typing import Literal
 
@@ -37,6 +39,11 @@ SUMMARY_ENTITY = "/markers/summary"
 # end, and the default 200 ms tick cut a 2000-frame run of two variants into enough of them to
 # grow RSS by ~600 MB (2 s: +80 MB). A kill -9 loses up to the last 2 s (Ctrl-C, SIGTERM: nothing).
 BATCHER = rr.ChunkBatcherConfig(flush_tick=2.0, flush_num_bytes=8 * 2**20)
+# The batcher's first tick reaches the file only ~4 s into a run; flushing on the same 2 s cadence
+# from the frame loop keeps that promise from the start, at no extra chunks.
+FLUSH_EVERY_S = 2.0
+# What a run's manifest says until its end rewrites it: all a kill -9 leaves behind.
+NOT_FINISHED = "not finished: the process ended before the run did"
 LiveMode = Literal["spawn", "serve-web", "connect"]
 
 
@@ -44,7 +51,16 @@ LiveMode = Literal["spawn", "serve-web", "connect"]
 class LiveSink:
     mode: LiveMode
     url: str | None = None  # for "connect"
-    port: int = 9876
+    port: int = 9876  # the gRPC server ("serve-web") or the spawned viewer ("spawn")
+    bind: str = "127.0.0.1"  # where "serve-web" listens, gRPC server and web viewer alike
+    web_port: int = 9090  # the web viewer's HTTP port ("serve-web")
+
+    @property
+    def host(self) -> str:
+        """The address clients reach the servers at: a wildcard bind is reachable on loopback."""
+        if self.bind in ("0.0.0.0", "::", ""):
+            return "127.0.0.1"
+        return f"[{self.bind}]" if ":" in self.bind else self.bind  # an IPv6 address in a URL
 
 
 @dataclass(frozen=True)
@@ -56,6 +72,7 @@ class RunSummary:
     interrupted: bool
     live_url: str | None = None
     score: RunScore | None = None  # the markers: alarms and detections against the truth, disagreements
+    stop_reason: str | None = None  # why an interrupted run stopped: "interrupted by SIGTERM"
 
     @property
     def fps(self) -> float:
@@ -72,11 +89,17 @@ class StopRequest:
 
     def __init__(self) -> None:
         self.requested = False
+        self.signal_name: str | None = None  # the first signal's, for the partial run's manifest
+
+    @property
+    def reason(self) -> str:
+        return f"interrupted by {self.signal_name or 'SIGINT'}"
 
     def _handler(self, signum: int, frame: object) -> None:
         if self.requested:
             raise KeyboardInterrupt
         self.requested = True
+        self.signal_name = signal.Signals(signum).name
 
     @contextmanager
     def installed(self) -> Iterator[StopRequest]:
@@ -115,24 +138,69 @@ def _open_stream(
             url = live.url
             sinks.append(rr.GrpcSink(url))
         elif live.mode == "serve-web":
-            sinks.append(rr.GrpcServerSink(bind_ip="127.0.0.1", port=live.port))
-            url = f"rerun+http://127.0.0.1:{live.port}/proxy"
+            sinks.append(rr.GrpcServerSink(bind_ip=live.bind, port=live.port))
+            url = f"rerun+http://{live.host}:{live.port}/proxy"
         else:  # spawn: start a native viewer, then stream to it
             rr.spawn(port=live.port, connect=False, recording=rec)
             url = f"rerun+http://127.0.0.1:{live.port}/proxy"
             sinks.append(rr.GrpcSink(url))
     rec.set_sinks(*sinks, default_blueprint=blueprint)  # type: ignore[arg-type]
-    if live is not None and live.mode == "serve-web":
-        rr.serve_web_viewer(connect_to=url, open_browser=False)
     return rec, url
 
 
-def _serve_until_interrupted(url: str | None) -> None:
+def _rerun_binary() -> str:
+    """The viewer binary itself, not the `rerun` script: that is a Python wrapper around it, and
+    terminating the wrapper would leave the binary serving."""
+    try:
+        import rerun_cli
+
+        binary = Path(rerun_cli.__file__).parent / "rerun"
+        if binary.is_file():
+            return str(binary)
+    except ImportError:
+        pass
+    return shutil.which("rerun", path=str(Path(sys.executable).parent)) or "rerun"
+
+
+def _start_web_viewer(live: LiveSink, url: str) -> subprocess.Popen[bytes]:
+    """The web viewer's HTTP server, bound to ``live.bind``.
+
+    ``rr.serve_web_viewer`` always listens on 0.0.0.0, so the viewer would be served to the whole
+    network; the `rerun` binary takes ``--bind``. Given a URL it serves only the page (no second
+    gRPC server), pointed at ours.
+    """
+    command = [_rerun_binary(), "--serve-web", "--bind", live.bind, "--web-viewer-port", str(live.web_port)]
+    return subprocess.Popen([*command, url], stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)
+
+
+def _stop_web_viewer(web: subprocess.Popen[bytes] | None) -> None:
+    if web is None or web.poll() is not None:
+        return
+    web.terminate()
+    try:
+        web.wait(timeout=10)
+    except subprocess.TimeoutExpired:
+        web.kill()
+        web.wait()
+
+
+def web_viewer_url(live: LiveSink, url: str | None) -> str:
+    return f"http://{live.host}:{live.web_port}/?url={url}"
+
+
+def _serve_until_interrupted(
+    live: LiveSink, url: str | None, web: subprocess.Popen[bytes] | None, stop_request: StopRequest
+) -> None:
     """The gRPC server lives as long as the recording stream: keep it up until Ctrl-C."""
-    print(f"serving {url} (web viewer on http://localhost:9090); Ctrl-C to stop", file=sys.stderr)
-    with StopRequest().installed() as stop:
-        while not stop.requested:
-            time.sleep(0.2)
+    if web is not None and web.poll() is not None:
+        print(
+            f"replay: warning: the web viewer exited (code {web.returncode}); is port {live.web_port} "
+            f"taken? {url} is still served",
+            file=sys.stderr,
+        )
+    print(f"serving {url} (web viewer on {web_viewer_url(live, url)}); Ctrl-C to stop", file=sys.stderr)
+    while not stop_request.requested:
+        time.sleep(0.2)
 
 
 def run_recording(
@@ -153,10 +221,46 @@ def run_recording(
     """Replay ``recording`` through every variant, logging frames, ground truth and stage results,
     the run's manifest (``replay.manifest``) and, at the end, its markers (``replay.markers``).
 
-    Ctrl-C or SIGTERM stops early and still finishes a readable .rrd of the frames processed.
+    Ctrl-C or SIGTERM, at any moment, stops before the next frame and still finishes a readable
+    .rrd of the frames processed, its manifest marked partial with the signal that stopped it.
     ``video`` logs the camera and the stabilised frames as H.264 ``VideoStream`` instead of JPEG
     (a recording's own H.264/H.265 packets are passed through either way).
     """
+    # Installed before any output, so a signal during start-up also ends in a finished .rrd.
+    with StopRequest().installed() as stop_request:
+        return _run(
+            recording,
+            variants,
+            output,
+            stop_request,
+            start=start,
+            stop=stop,
+            live=live,
+            progress=progress,
+            command=command,
+            note=note,
+            report_frames=report_frames,
+            camera_toml=camera_toml,
+            video=video,
+        )
+
+
+def _run(
+    recording: Recording,
+    variants: list[Variant],
+    output: Path,
+    stop_request: StopRequest,
+    *,
+    start: int,
+    stop: int | None,
+    live: LiveSink | None,
+    progress: Callable[[int], None] | None,
+    command: list[str] | None,
+    note: str,
+    report_frames: tuple[int, int] | None,
+    camera_toml: str | None,
+    video: bool,
+) -> RunSummary:
     # Builds and checks every stage before any output.
     pipelines = [Pipeline(v, recording.camera) for v in variants]
     with_truth = recording.has_ground_truth
@@ -183,6 +287,7 @@ def run_recording(
         note=note,
         report_frames=report_frames,
     )
+    manifest = replace(manifest, partial=True, frames_done=0, stop_reason=NOT_FINISHED)
     if recording.camera is not None:
         manifest.extra.update(width=recording.camera.width, height=recording.camera.height)
     _log_manifest(rec, manifest)
@@ -196,34 +301,44 @@ def run_recording(
     count = 0
     interrupted = False
     began = time.perf_counter()
+    flushed = began
+    # Started here, so that the finally below always stops it.
+    web = _start_web_viewer(live, url) if live is not None and live.mode == "serve-web" and url else None
     try:
-        with StopRequest().installed() as stop_request:
-            for frame in recording.frames(start, stop):
-                if stop_request.requested:
-                    interrupted = True
-                    break
-                set_frame_time(rec, frame)
-                images.log("/camera", frame.image, frame.jpeg, frame.video)
-                if count == 0 and "width" not in manifest.extra:
-                    manifest.extra.update(width=frame.image.shape[1], height=frame.image.shape[0])
-                    _log_manifest(rec, manifest)
-                if frame.ground_truth is not None:
-                    if count == 0:
-                        truth = {"collision_frame": frame.ground_truth.collision_frame}
-                        rec.send_property(TRUTH_PROPERTY, rr.AnyValues(json=json.dumps(truth)))
-                    truth_logger.log(rec, frame.ground_truth)
-                for pipeline in pipelines:
-                    results = pipeline.process(frame)
-                    for stage, result in results.items():
-                        result_logger.log(f"/{pipeline.variant.name}/{stage}", result)
-                count += 1
-                if progress is not None:
-                    progress(count)
+        for frame in recording.frames(start, stop):
+            if stop_request.requested:
+                interrupted = True
+                break
+            set_frame_time(rec, frame)
+            images.log("/camera", frame.image, frame.jpeg, frame.video)
+            if count == 0 and "width" not in manifest.extra:
+                manifest.extra.update(width=frame.image.shape[1], height=frame.image.shape[0])
+                _log_manifest(rec, manifest)
+            if frame.ground_truth is not None:
+                if count == 0:
+                    truth = {"collision_frame": frame.ground_truth.collision_frame}
+                    rec.send_property(TRUTH_PROPERTY, rr.AnyValues(json=json.dumps(truth)))
+                truth_logger.log(rec, frame.ground_truth)
+            for pipeline in pipelines:
+                results = pipeline.process(frame)
+                for stage, result in results.items():
+                    result_logger.log(f"/{pipeline.variant.name}/{stage}", result)
+            count += 1
+            if progress is not None:
+                progress(count)
+            if time.perf_counter() - flushed >= FLUSH_EVERY_S:
+                rec.flush(timeout_sec=0)  # starts the write, does not wait for it
+                flushed = time.perf_counter()
+        # A signal during the last frame still stops the command (no serving, no next recording):
+        # counted as an interruption, though the range may be whole.
+        interrupted = interrupted or stop_request.requested
     except KeyboardInterrupt:
         interrupted = True
     finally:
         seconds = time.perf_counter() - began
+        reason = stop_request.reason if interrupted else None
         images.close()
+        _log_manifest(rec, replace(manifest, partial=interrupted, frames_done=count, stop_reason=reason))
         rec.flush()
         score = None
         if count:
@@ -231,11 +346,15 @@ def run_recording(
                 score = _log_run_markers(rec, output)
             except Exception as exc:  # scoring must never cost the run: the .rrd is still finished
                 print(f"replay: warning: {output}: markers not computed ({exc})", file=sys.stderr)
-        if live is not None and live.mode == "serve-web" and not interrupted:
-            _serve_until_interrupted(url)
-        # Writes the footer: the .rrd is complete and readable, however the loop ended.
-        rec.disconnect()
-    return RunSummary(recording.name, output, count, seconds, interrupted, url, score)
+        try:
+            # A signal while finishing (it is still caught) also means: do not start serving.
+            if live is not None and live.mode == "serve-web" and not stop_request.requested:
+                _serve_until_interrupted(live, url, web, stop_request)
+        finally:
+            _stop_web_viewer(web)
+            # Writes the footer: the .rrd is complete and readable, however the loop ended.
+            rec.disconnect()
+    return RunSummary(recording.name, output, count, seconds, interrupted, url, score, reason)
 
 
 def _log_manifest(rec: rr.RecordingStream, manifest: RunManifest) -> None:

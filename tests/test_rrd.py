@@ -118,7 +118,7 @@ def test_interrupted_run_leaves_a_readable_rrd(tmp_path: Path) -> None:
         process.send_signal(sig)
         _, stderr = process.communicate(timeout=60)
         assert process.returncode == 130, stderr
-        assert "interrupted after" in stderr and "Traceback" not in stderr
+        assert f"interrupted by {sig.name} after" in stderr and "Traceback" not in stderr
         frames = column(read_rrd(out, "/camera"), "/camera", "blob")
         assert 0 < len(frames) < 600
         assert list(frames.index) == list(range(len(frames)))
