@@ -151,7 +151,7 @@ def make_manifest(
 
 
 def run_state(manifest: RunManifest) -> str:
-    """"complete, N frames" or "partial: <why>, N frames (A-B)", for people."""
+    """For people: complete, N frames (A-B); or partial: why, N frames (A-B)."""
     done = manifest.frames_done or 0
     frames = f"{done} frames" + (f" ({manifest.start}-{manifest.start + done - 1})" if done else "")
     if not manifest.partial:
