@@ -39,7 +39,16 @@ from replay.rerun_log import (
     log_ground_truth_styles,
     set_frame_time,
 )
-from replay.runner import SUMMARY_ENTITY, LiveSink, StopRequest, _log_manifest, _open_stream
+from replay.runner import (
+    SUMMARY_ENTITY,
+    LiveSink,
+    StopRequest,
+    _log_manifest,
+    _open_stream,
+    _start_web_viewer,
+    _stop_web_viewer,
+    web_viewer_url,
+)
 from replay.signals import TRUTH_PROPERTY, read_run
 from replay.variants import Variant, load_variant
 
@@ -102,6 +111,10 @@ class Tuner:
         self._manifest_variants: list[tuple[Variant, list[str]]] = []
         blueprint = self._blueprint()
         self.rec, self.url = _open_stream(recording, [self.first], output, live, blueprint)
+        self._web = None
+        if live is not None and live.mode == "serve-web" and self.url:
+            self._web = _start_web_viewer(live, self.url)
+            self.say(f"web viewer on {web_viewer_url(live, self.url)}")
         self._last_text = variant_file.read_text()
         self._log_drive()
 
@@ -215,6 +228,7 @@ class Tuner:
             self.say(f"replay: warning: {self.output}: markers not computed ({exc})")
 
     def close(self) -> None:
+        _stop_web_viewer(self._web)
         self.rec.disconnect()
 
 
