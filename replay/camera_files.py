@@ -34,10 +34,15 @@ def camera_from_intrinsics(
     rational k4..k6 are not modelled by the stages, so a file that needs them is refused rather
     than silently mis-undistorted.
     """
-    k = np.asarray(k, dtype=float).reshape(-1)
+    if not isinstance(model, str):
+        raise InputError(source, f"distortion model must be a name, got {model!r}")
+    try:
+        k = np.asarray(k, dtype=float).reshape(-1)
+        d = [float(x) for x in np.asarray(d if d is not None else [], dtype=float).reshape(-1)]
+    except (TypeError, ValueError) as exc:  # strings, nested lists of uneven length, tables
+        raise InputError(source, f"camera matrix and distortion must be numbers ({exc})") from None
     if k.size != 9:
         raise InputError(source, f"camera matrix has {k.size} values, expected 9")
-    d = [float(x) for x in np.asarray(d if d is not None else [], dtype=float).reshape(-1)]
     if model.lower() in FISHEYE_MODELS:
         if len(d) < 4:
             raise InputError(source, f"fisheye model needs 4 coefficients (k1..k4), got {len(d)}")
@@ -52,6 +57,13 @@ def camera_from_intrinsics(
     else:
         distortion_model, distortion = "none", ()
     try:
+        if (
+            isinstance(width, bool)
+            or isinstance(height, bool)
+            or width != int(width)
+            or height != int(height)
+        ):
+            raise ValueError(f"image size must be whole pixels, got {width!r}x{height!r}")
         return CameraModel(
             width=int(width),
             height=int(height),
@@ -63,7 +75,7 @@ def camera_from_intrinsics(
             distortion=distortion,
             estimated=MOUNT_FIELDS,
         )
-    except ValueError as exc:
+    except (TypeError, ValueError, OverflowError) as exc:  # int() of a string, NaN or inf
         raise InputError(source, f"bad camera model: {exc}") from None
 
 
@@ -74,11 +86,25 @@ def _ros_yaml(data: dict[str, Any], path: Path) -> CameraModel:
         return camera_from_intrinsics(
             data["image_width"], data["image_height"], k, d, data.get("distortion_model", "plumb_bob"), path
         )
-    except (KeyError, TypeError) as exc:
+    except KeyError as exc:
         raise InputError(path, f"ROS camera_info YAML lacks {exc}") from None
+    except (TypeError, AttributeError):  # a list or a number where a table was expected
+        raise InputError(
+            path, "not a ROS camera_info YAML (camera_matrix and distortion_coefficients need a data list)"
+        ) from None
 
 
 def _opencv_storage(path: Path) -> CameraModel:
+    try:
+        return _read_opencv_storage(path)
+    except (cv2.error, SystemError) as exc:  # cv2 wraps a parse error in a SystemError
+        cause = exc.__cause__ or exc.__context__ or exc
+        lines = str(cause).strip().splitlines()
+        reason = lines[-1].split("error: ")[-1] if lines else type(exc).__name__
+        raise InputError(path, f"OpenCV cannot read this calibration file ({reason})") from None
+
+
+def _read_opencv_storage(path: Path) -> CameraModel:
     storage = cv2.FileStorage(str(path), cv2.FILE_STORAGE_READ)
     try:
         if not storage.isOpened():

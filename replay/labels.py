@@ -14,6 +14,7 @@ from __future__ import annotations
 
 import csv
 import json
+import math
 import re
 from dataclasses import dataclass, field
 from pathlib import Path
@@ -65,6 +66,13 @@ def load_labels(paths: list[Path]) -> Labels:
 
 
 def _collisions(path: Path, text: str, labels: Labels) -> None:
+    try:
+        _collision_rows(path, text, labels)
+    except csv.Error as exc:  # a field over csv's size limit, a stray quote
+        raise InputError(path, f"not a readable CSV ({exc})") from None
+
+
+def _collision_rows(path: Path, text: str, labels: Labels) -> None:
     reader = csv.DictReader(text.splitlines())
     if not reader.fieldnames or "clip" not in reader.fieldnames:
         raise InputError(path, "collision labels need a 'clip' column")
@@ -101,10 +109,23 @@ def _tusimple(path: Path, text: str, labels: Labels) -> None:
                 frame = int(digits[-1])
             rows = np.asarray(item["h_samples"], np.float64)
             lanes = [np.asarray(lane, np.float64) for lane in item["lanes"]]
-        except (ValueError, KeyError, IndexError, TypeError) as exc:
+            width = int(item["width"]) if "width" in item else None
+            _check_lanes(rows, lanes, width)
+        # AttributeError: a line that is JSON but not an object; OverflowError: int() of inf.
+        except (ValueError, KeyError, IndexError, TypeError, AttributeError, OverflowError) as exc:
             raise InputError(path, f"line {line}: not a TuSimple lane label ({exc})") from None
-        width = int(item["width"]) if "width" in item else None
         labels.lanes.setdefault(clip, []).append(LaneLabel(frame, rows, lanes, width))
+
+
+def _check_lanes(rows: np.ndarray, lanes: list[np.ndarray], width: int | None) -> None:
+    """What scoring relies on: one x per row in every lane, finite numbers, a positive width."""
+    if rows.ndim != 1 or not np.isfinite(rows).all():
+        raise ValueError("h_samples must be a list of row numbers")
+    for lane in lanes:
+        if lane.shape != rows.shape or not np.isfinite(lane).all():
+            raise ValueError(f"each lane needs one x per h_samples row ({rows.size}), got shape {lane.shape}")
+    if width is not None and width <= 0:
+        raise ValueError(f"width must be positive, got {width}")
 
 
 def _mot(path: Path, text: str) -> dict[int, np.ndarray]:
@@ -117,5 +138,12 @@ def _mot(path: Path, text: str) -> dict[int, np.ndarray]:
             frame, _, x, y, w, h = (float(p) for p in parts[:6])
         except ValueError:
             raise InputError(path, f"line {line}: MOTChallenge rows are frame,id,x,y,w,h,...") from None
+        # float() reads "nan" and "inf" too: a frame must be a whole number from 1, a box finite.
+        if not (math.isfinite(frame) and frame == int(frame) and frame >= 1):
+            raise InputError(
+                path, f"line {line}: frame must be a whole number from 1, got {parts[0].strip()!r}"
+            )
+        if not all(math.isfinite(v) for v in (x, y, w, h)):
+            raise InputError(path, f"line {line}: box x,y,w,h must be finite numbers")
         boxes.setdefault(int(frame) - 1, []).append([x, y, x + w, y + h])
     return {f: np.asarray(b, np.float64) for f, b in boxes.items()}

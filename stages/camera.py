@@ -7,6 +7,8 @@ down towards the road. Pixel coordinates have their origin at the top-left pixel
 
 from __future__ import annotations
 
+import math
+import numbers
 from dataclasses import dataclass, field, replace
 from typing import Literal
 
@@ -15,6 +17,14 @@ import numpy as np
 
 DistortionModel = Literal["none", "radial", "fisheye"]
 Facing = Literal["front", "rear"]
+
+
+_DISTORTION_COUNTS: dict[str, tuple[int, ...]] = {"none": (0,), "radial": (1, 2, 3), "fisheye": (4,)}
+
+
+def _check_finite(name: str, value: object) -> None:
+    if not isinstance(value, numbers.Real) or isinstance(value, bool) or not math.isfinite(value):
+        raise ValueError(f"{name} must be a finite number, got {value!r}")
 
 
 @dataclass(frozen=True)
@@ -37,11 +47,28 @@ class CameraModel:
     estimated: tuple[str, ...] = field(default=())
 
     def __post_init__(self) -> None:
+        # Checked here, once, because camera files are hand-edited: a NaN or a string would
+        # otherwise pass the comparisons below (NaN <= 0 is False) and fail on the first frame.
+        for name in ("width", "height"):
+            value = getattr(self, name)
+            if not isinstance(value, numbers.Integral) or isinstance(value, bool):
+                raise ValueError(f"{name} must be a whole number of pixels, got {value!r}")
         if self.width <= 0 or self.height <= 0:
             raise ValueError(f"image size must be positive, got {self.width}x{self.height}")
+        for name in ("fx", "fy", "cx", "cy", "mounting_height_m", "pitch_rad"):
+            _check_finite(name, getattr(self, name))
         if self.fx <= 0 or self.fy <= 0:
             raise ValueError(f"focal lengths must be positive, got fx={self.fx}, fy={self.fy}")
-        expected = {"none": (0,), "radial": (1, 2, 3), "fisheye": (4,)}[self.distortion_model]
+        if self.distortion_model not in _DISTORTION_COUNTS:
+            raise ValueError(
+                f"distortion model must be one of {', '.join(_DISTORTION_COUNTS)}, "
+                f"got {self.distortion_model!r}"
+            )
+        for i, k in enumerate(self.distortion):
+            _check_finite(f"distortion[{i}]", k)
+        if not all(isinstance(name, str) for name in self.estimated):
+            raise ValueError(f"estimated must list field names, got {self.estimated!r}")
+        expected = _DISTORTION_COUNTS[self.distortion_model]
         if len(self.distortion) not in expected and not (
             self.distortion_model == "none" and all(k == 0 for k in self.distortion)
         ):

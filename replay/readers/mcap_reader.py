@@ -10,13 +10,15 @@ once; without one the channels are found by the same scan.
 
 from __future__ import annotations
 
+import io
 import json
+import os
 import struct
 import sys
 from collections.abc import Callable, Iterator
 from dataclasses import dataclass, field
 from pathlib import Path
-from typing import Any
+from typing import Any, BinaryIO
 
 from mcap.decoder import DecoderFactory as McapDecoderFactory
 from mcap.exceptions import McapError
@@ -44,6 +46,39 @@ GROUND_TRUTH_TOPIC = "/ground_truth"
 # What a damaged record raises while being read: the mcap package's own errors, short reads
 # surfacing as struct errors, and the decompressors' errors (zstd, lz4) as plain exceptions.
 _DAMAGE = (McapError, struct.error, EOFError, ValueError, OSError, RuntimeError)
+
+
+def _one_line(exc: BaseException) -> str:
+    """An exception as one short line: decoder messages can span lines and run long."""
+    text = " ".join(f"{type(exc).__name__}: {exc}".split())
+    return text if len(text) <= 160 else text[:157] + "..."
+
+
+class _ClampedFile:
+    """A file whose reads never ask for more than the bytes left in it.
+
+    The mcap package reads a record's inner lengths (a chunk's records, a summary's offsets) as
+    they are written and calls ``read(length)``: a damaged u64 length asks Python for terabytes
+    and raises MemoryError (or OverflowError) before any check. Clamped, the read comes back
+    short and the package's own short-read errors (the damage we handle) follow."""
+
+    def __init__(self, file: BinaryIO) -> None:
+        self._file = file
+        self._size = os.fstat(file.fileno()).st_size
+
+    def read(self, length: int | None = -1) -> bytes:
+        if length is None or length < 0:
+            return self._file.read()
+        return self._file.read(max(0, min(length, self._size - self._file.tell())))
+
+    def seek(self, offset: int, whence: int = io.SEEK_SET) -> int:
+        return self._file.seek(offset, whence)
+
+    def tell(self) -> int:
+        return self._file.tell()
+
+    def seekable(self) -> bool:
+        return True
 
 
 class JsonDecoderFactory(McapDecoderFactory):
@@ -129,13 +164,18 @@ class RecordStream:
         self.cut_at: int | None = None  # byte offset where reading stopped early
         self.size = path.stat().st_size
 
+    def report_damage(self, text: str) -> None:
+        """A damaged record met by the caller: said once (per text) like the stream's own."""
+        self._problem(text)
+
     def _problem(self, text: str) -> None:
         if self.report and text not in self.problems.messages:
             print(f"replay: warning: {self.path}: {text}", file=sys.stderr)
         self.problems.add(text)
 
     def messages(self) -> Iterator[tuple[Channel, Message | LostMessages]]:
-        with open(self.path, "rb") as stream:
+        with open(self.path, "rb") as file:
+            stream = _ClampedFile(file)
             records = StreamReader(stream, emit_chunks=True, record_size_limit=2**31).records
             offset = 0
             skipped = False  # the last chunk was skipped: its message indexes count what was lost
@@ -268,8 +308,8 @@ def _decompress_prefix(body: bytes, compression: str) -> bytes:
 def _scan_summary(path: Path) -> _Scan | None:
     """Channels, counts and metadata from the summary section; None when it cannot be read."""
     try:
-        with open(path, "rb") as stream:
-            reader = make_reader(stream)
+        with open(path, "rb") as file:
+            reader = make_reader(_ClampedFile(file))  # type: ignore[arg-type]
             summary = reader.get_summary()
             if summary is None or summary.statistics is None:
                 return None
@@ -404,7 +444,12 @@ class McapRecording:
     def _decoder(self, channel: Channel, schemas: dict[int, Schema]) -> Callable[[bytes], Any]:
         schema = schemas.get(channel.schema_id)
         for factory in decoder_factories():
-            decoder = factory.decoder_for(channel.message_encoding, schema)
+            try:
+                decoder = factory.decoder_for(channel.message_encoding, schema)
+            except Exception as exc:  # noqa: BLE001 - a damaged schema fails in the decoder package's own way
+                raise InputError(
+                    self.path, f"the schema of {channel.topic} does not parse ({_one_line(exc)})"
+                ) from None
             if decoder is not None:
                 return decoder
         raise InputError(self.path, f"no decoder for {channel.topic} ({channel.message_encoding})")
@@ -416,7 +461,12 @@ class McapRecording:
         stream = RecordStream(self.path, ReadProblems(), report=False)
         for channel, message in stream.messages():
             if channel.topic == topic and isinstance(message, Message):
-                decoded = self._decoder(channel, stream.schemas)(message.data)
+                try:
+                    decoded = self._decoder(channel, stream.schemas)(message.data)
+                except InputError:
+                    return None  # the calibration's schema is damaged: the camera comes from elsewhere
+                except Exception:  # noqa: BLE001 - a damaged calibration message: try the next one
+                    continue
                 return _camera_from_calibration(decoded, schema, mount, self.path)
         return None
 
@@ -474,7 +524,14 @@ class McapRecording:
                     continue  # no decoding before the range (video needs every packet from a keyframe)
                 if channel.id not in decoders:
                     decoders[channel.id] = self._decoder(channel, stream.schemas)
-                pending = (index, record.log_time, decoders[channel.id](record.data))
+                try:
+                    message = decoders[channel.id](record.data)
+                except Exception as exc:  # noqa: BLE001 - protobuf / CDR decoders raise their own types
+                    # A message whose bytes are damaged (its chunk's CRC, if any, passed) is one
+                    # damaged frame: skipped and said, the frames around it still replayed.
+                    stream.report_damage(f"a damaged message on {channel.topic} skipped ({_one_line(exc)})")
+                    continue
+                pending = (index, record.log_time, message)
             yield from release()
         except (json.JSONDecodeError, TypeError, KeyError) as exc:
             raise InputError(self.path, f"bad ground-truth message: {exc}") from None
@@ -528,9 +585,13 @@ class VideoPackets:
         data = bytes(message.data)
         sample = VideoSample(self.decoder.codec, data, is_keyframe(data, self.decoder.codec))
         self.waiting[index] = (_stamp_ns(message, log_time), truth, sample)
+        skipped = self.decoder.skipped_before_keyframe
         pictures, problem = self.decoder.decode(index, data)
         if problem is not None:
             self.failures.append(problem)
+            self.waiting.pop(index, None)
+        elif self.decoder.skipped_before_keyframe > skipped:
+            # Waiting for the first keyframe: counted there, not a packet that gave no picture.
             self.waiting.pop(index, None)
         yield from self._frames(pictures)
 

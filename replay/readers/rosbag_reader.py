@@ -12,6 +12,8 @@ database as malformed), so it is reported as bad input.
 from __future__ import annotations
 
 import bz2
+import os
+import struct
 import sys
 from collections.abc import Callable, Iterable, Iterator
 from contextlib import suppress
@@ -20,6 +22,7 @@ from io import BytesIO
 from pathlib import Path
 from typing import Any, BinaryIO, Protocol
 
+import apsw
 import lz4.frame
 import yaml
 import zstandard
@@ -35,6 +38,7 @@ from rosbags.rosbag1.reader import Header as Ros1Header
 from rosbags.rosbag1.reader import ReaderError as Ros1ReaderError
 from rosbags.rosbag1.reader import RecordType as Ros1Record
 from rosbags.rosbag1.reader import read_bytes, read_uint32
+from rosbags.rosbag2 import ReaderError as Rosbag2ReaderError
 from rosbags.serde import SerdeError
 from rosbags.typesys import Stores, TypesysError, get_types_from_idl, get_types_from_msg, get_typestore
 from rosbags.typesys.msg import normalize_msgtype
@@ -52,7 +56,28 @@ IMAGE_TYPES = {IMAGE_TYPE, COMPRESSED_TYPE}
 CAMERA_INFO_TYPE = "sensor_msgs/msg/CameraInfo"
 FORMAT_NAMES = {"mcap": "rosbag2 (mcap)", "sqlite3": "rosbag2 (sqlite3)"}
 # What a damaged file raises while its records are read: the cut is then where reading stops.
-DAMAGE = (EndOfFile, McapError, Ros1ReaderError, SerdeError, ValueError, EOFError, OSError)
+# Besides the readers' own errors, rosbags passes damaged lengths straight to read() (MemoryError,
+# OverflowError), unpacks short buffers (struct.error, IndexError), looks up ids that a flipped
+# byte changed (KeyError) and checks some record sizes with ``assert``.
+DAMAGE = (
+    EndOfFile,
+    McapError,
+    Ros1ReaderError,
+    Rosbag2ReaderError,
+    SerdeError,
+    ValueError,
+    EOFError,
+    OSError,
+    struct.error,
+    OverflowError,
+    MemoryError,
+    AssertionError,
+    IndexError,
+    KeyError,
+    TypeError,  # rosbags' mcap storage: ord() of the empty read at a cut
+    RuntimeError,  # lz4's decompressor
+    apsw.Error,  # a damaged .db3 (rosbags reads sqlite3 storage through apsw)
+)
 
 
 @dataclass
@@ -183,6 +208,7 @@ def _chunk_records(data: bytes) -> Iterator[Any]:
 def _mcap_records(path: Path, damage: Callable[[str], None]) -> Iterator[Any]:
     """Schema, Channel and Message records of an MCAP file in file order, to the end or the cut."""
     with open(path, "rb") as file:
+        size = os.fstat(file.fileno()).st_size
         if file.read(8) != b"\x89MCAP0\r\n":
             damage("not an MCAP file (bad magic bytes)")
             return
@@ -196,7 +222,8 @@ def _mcap_records(path: Path, damage: Callable[[str], None]) -> Iterator[Any]:
                 damage(f"cut short at byte {start + len(head)}")
                 return
             opcode, length = head[0], int.from_bytes(head[1:], "little")
-            body = file.read(length)
+            # A damaged length can exceed memory: never ask for more than the file has left.
+            body = file.read(min(length, size - file.tell()))
             if opcode == Opcode.FOOTER:
                 return
             if len(body) < length:
