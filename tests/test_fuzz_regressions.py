@@ -196,6 +196,22 @@ def test_rosbag2_mcap_storage_with_a_bad_chunk_crc_reads_or_is_one_line_error(
     _reads_or_one_line_error(bag)
 
 
+def test_cut_rosbag2_mcap_whose_image_definition_is_damaged_is_one_line_error(
+    bags: dict[str, Path], tmp_path: Path
+) -> None:
+    # Cut short (read with the definitions the file carries) and "string encoding" in the
+    # Image definition flipped to "string encodinf": the decoded message had no .encoding and
+    # AttributeError escaped from the frame.
+    bag, storage = _copy_bag(bags["mcap"], tmp_path)
+    data = storage.read_bytes()
+    at = data.index(b"string encoding\n") + len(b"string encodin")
+    damaged = data[:at] + b"f" + data[at + 1 :]
+    storage.write_bytes(damaged[: len(damaged) // 2])
+    with pytest.raises(InputError, match="not a sensor_msgs/msg/Image message") as info:
+        read_all(bag)
+    assert_input_error(info.value, bag, "damaged definition")
+
+
 def test_cut_sqlite3_storage_is_one_line_error(bags: dict[str, Path], tmp_path: Path) -> None:
     # A .db3 cut inside its pages: apsw.CorruptError (rosbags reads SQLite through apsw) escaped.
     bag, storage = _copy_bag(bags["sqlite3"], tmp_path)

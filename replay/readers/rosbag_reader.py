@@ -616,4 +616,10 @@ class RosbagRecording:
                 )
         except ValueError as exc:
             raise InputError(self.path, f"frame {index} on {self.image_topic}: {exc}") from None
+        except (AttributeError, TypeError) as exc:
+            # A cut bag is decoded with the definitions it carries: a damaged one can name the
+            # Image fields differently, so the message lacks (or mistypes) what a frame needs.
+            raise InputError(
+                self.path, f"frame {index} on {self.image_topic}: not a {self._image_type} message ({exc})"
+            ) from None
         return Frame(index=index, timestamp_ns=_stamp_ns(message, time_ns), image=image, jpeg=jpeg)
