@@ -90,24 +90,25 @@ def time_bound(what: str, limit: float = TIME_LIMIT_S) -> Iterator[None]:
 # --- the properties -------------------------------------------------------------------------------
 
 
-def assert_input_error(exc: InputError, path: Path, what: str) -> None:
-    """One line, naming the input (or a file inside / beside it, e.g. an image of a folder)."""
+def assert_input_error(exc: InputError, path: Path, what: str, refers: bool = False) -> None:
+    """One line, naming the input (or a file inside / beside it, e.g. an image of a folder);
+    ``refers``: the input names other files (a variant its cascades), which the error may name."""
     text = str(exc)
     assert "\n" not in text and "\r" not in text, f"{what}: multi-line error {text!r}"
     named = Path(exc.path)
-    assert named == path or path in named.parents or named.parent == path.parent, (
+    assert refers or named == path or path in named.parents or named.parent == path.parent, (
         f"{what}: error names {exc.path!r}, not {path}"
     )
     assert text.startswith(exc.path), f"{what}: {text!r}"
 
 
-def check_loader(load: Callable[[Path], Any], path: Path, what: str) -> Any:
+def check_loader(load: Callable[[Path], Any], path: Path, what: str, refers: bool = False) -> Any:
     """``load(path)`` gives a value or an InputError; anything else fails with the input's repr."""
     try:
         with time_bound(what):
             return load(path)
     except InputError as exc:
-        assert_input_error(exc, path, what)
+        assert_input_error(exc, path, what, refers)
         return None
     except Hang:
         raise
@@ -700,14 +701,16 @@ def test_variant_with_edited_keys(seed: int, edits: list[KeyEdit]) -> None:
     if text is None:
         return
     with scratch() as folder:
-        check_loader(_load_and_build, _write(folder, "fuzzed.toml", text.encode()), f"variant {text!r}")
+        check_loader(
+            _load_and_build, _write(folder, "fuzzed.toml", text.encode()), f"variant {text!r}", refers=True
+        )
 
 
 @given(seed=st.integers(0, len(VARIANTS) - 1), edits=mutations)
 def test_variant_bytes(seed: int, edits: list[Mutation]) -> None:
     data = mutate(VARIANTS[seed].read_bytes(), edits)
     with scratch() as folder:
-        check_loader(_load_and_build, _write(folder, "fuzzed.toml", data), f"variant {data!r}")
+        check_loader(_load_and_build, _write(folder, "fuzzed.toml", data), f"variant {data!r}", refers=True)
 
 
 # --- labels -----------------------------------------------------------------------------------------

@@ -160,6 +160,21 @@ def test_mcap_with_a_damaged_calibration_message_falls_back_to_an_estimate(tmp_p
     assert read_all(path) == 2
 
 
+@pytest.mark.parametrize("height", ["nan", "abc"])
+def test_mcap_with_bad_camera_mount_metadata_is_one_line_error(tmp_path: Path, height: str) -> None:
+    # camera_mount's mounting_height_m is text: float("abc") raised ValueError outside any check
+    # (and "nan" now fails CameraModel's finite check the same way).
+    from replay.mcap_writer import DriveWriter
+    from tests.test_fuzz import _camera, _pattern
+
+    path = tmp_path / "mount.mcap"
+    with DriveWriter(path, _camera(), fps=25.0) as writer:
+        writer._writer.add_metadata("camera_mount", {"mounting_height_m": height, "pitch_rad": "0.0"})
+        writer.write_frame(1000, _pattern(0))
+    with pytest.raises(InputError, match="bad camera_mount metadata"):
+        read_all(path)
+
+
 # --- rosbag2 / ROS 1 (replay/readers/rosbag_reader.py) --------------------------------------------
 
 

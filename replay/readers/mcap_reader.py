@@ -131,15 +131,18 @@ def _camera_from_calibration(message: Any, schema: str, mount: dict[str, str], s
     camera = camera_from_intrinsics(message.width, message.height, k, d, message.distortion_model, source)
     estimated = tuple(x for x in mount.get("estimated", "").split(",") if x)
     missing = [key for key in ("mounting_height_m", "pitch_rad") if key not in mount]
-    return CameraModel(
-        **{
-            **camera.__dict__,
-            "mounting_height_m": float(mount.get("mounting_height_m", 1.2)),
-            "pitch_rad": float(mount.get("pitch_rad", 0.0)),
-            "facing": mount.get("facing", "front"),
-            "estimated": estimated + tuple(m for m in missing if m not in estimated),
-        }
-    )
+    try:
+        return CameraModel(
+            **{
+                **camera.__dict__,
+                "mounting_height_m": float(mount.get("mounting_height_m", 1.2)),
+                "pitch_rad": float(mount.get("pitch_rad", 0.0)),
+                "facing": mount.get("facing", "front"),
+                "estimated": estimated + tuple(m for m in missing if m not in estimated),
+            }
+        )
+    except ValueError as exc:  # the camera_mount metadata is text: "abc", "nan", a bad facing
+        raise InputError(source, f"bad camera_mount metadata: {exc}") from None
 
 
 @dataclass(frozen=True)
