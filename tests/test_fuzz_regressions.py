@@ -20,6 +20,7 @@ from replay.camera_files import load_camera_file
 from replay.errors import InputError
 from replay.labels import load_labels
 from replay.mcap_writer import CompressedImage, _timestamp
+from stages.camera import CameraModel
 from tests.test_fuzz import (
     ROS_YAML,
     RecordEdit,
@@ -290,23 +291,33 @@ def test_camera_toml_with_a_non_finite_or_non_number_principal_point_is_one_line
     # cx = nan was accepted (NaN <= 0 is False) and reached the stages.
     path = tmp_path / "camera.toml"
     path.write_text(CAMERA_TOML.format(cx=cx, model='"none"'))
-    with pytest.raises(InputError, match="camera.toml: bad camera model"):
+    with pytest.raises(
+        InputError,
+        match=r"camera.toml: (\[camera\] cx = .*: expected a number|bad camera model: cx must be a finite)",
+    ):
         load_camera_file(path)
+    # The model itself refuses them too, for cameras that come from a recording, not a file.
+    with pytest.raises(ValueError, match="cx must be a finite number"):
+        CameraModel(960, 540, 800.0, 800.0, float("nan"), 269.5)
 
 
 def test_camera_toml_with_an_unknown_distortion_model_is_one_line_error(tmp_path: Path) -> None:
     # KeyError escaped from the table of coefficient counts.
     path = tmp_path / "camera.toml"
     path.write_text(CAMERA_TOML.format(cx=479.5, model='"pinhole"'))
-    with pytest.raises(InputError, match="distortion model must be one of"):
+    with pytest.raises(InputError, match="distortion_model = 'pinhole': expected one of"):
         load_camera_file(path)
+    with pytest.raises(ValueError, match="distortion model must be one of"):
+        CameraModel(960, 540, 800.0, 800.0, 479.5, 269.5, "pinhole")  # type: ignore[arg-type]
 
 
 def test_camera_toml_with_a_fractional_width_is_one_line_error(tmp_path: Path) -> None:
     path = tmp_path / "camera.toml"
     path.write_text(CAMERA_TOML.format(cx=479.5, model='"none"').replace("960", "960.5"))
-    with pytest.raises(InputError, match="width must be a whole number"):
+    with pytest.raises(InputError, match="width = 960.5: expected a whole number"):
         load_camera_file(path)
+    with pytest.raises(ValueError, match="width must be a whole number"):
+        CameraModel(960.5, 540, 800.0, 800.0, 479.5, 269.5)  # type: ignore[arg-type]
 
 
 @pytest.mark.parametrize(
