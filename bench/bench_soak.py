@@ -65,9 +65,10 @@ def main() -> int:
         folder.mkdir(parents=True, exist_ok=True)
         drive, rrd = folder / "soak.mcap", folder / "soak.rrd"
         began = time.perf_counter()
-        loop = drive.with_name("loop.mcap")
-        write_synthetic_drive(make_scenario("shaky", seed=7, n_frames=min(frames, 1800)), loop)
-        _loop_drive(loop, drive, frames)
+        if not (args.keep and drive.is_file()):  # --keep: a drive rendered before is reused
+            loop = drive.with_name("loop.mcap")
+            write_synthetic_drive(make_scenario("shaky", seed=7, n_frames=min(frames, 1800)), loop)
+            _loop_drive(loop, drive, frames)
         print(
             f"rendered {frames} frames ({drive.stat().st_size / 2**20:.0f} MiB) "
             f"in {time.perf_counter() - began:.0f} s"
@@ -84,7 +85,10 @@ def main() -> int:
             str(rrd),
             "--no-progress",
         ]
-        child = subprocess.Popen(command, cwd=ROOT, stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
+        # The child's output goes to a file: a pipe nobody reads while it runs would fill and block it.
+        log_path = folder / "soak.log"
+        log = open(log_path, "w")  # noqa: SIM115 - closed below, after the child ends
+        child = subprocess.Popen(command, cwd=ROOT, stdout=log, stderr=subprocess.STDOUT, text=True)
         process = psutil.Process(child.pid)
         samples: list[tuple[float, float]] = []  # (seconds, RSS MB)
         began = time.perf_counter()
@@ -94,11 +98,17 @@ def main() -> int:
             except psutil.NoSuchProcess:
                 break
             time.sleep(args.every)
-        _, stderr = child.communicate()
+        child.wait()
+        log.close()
         seconds = time.perf_counter() - began
+        output_lines = log_path.read_text().splitlines()
         if child.returncode != 0:
-            print(stderr, file=sys.stderr)
+            print("\n".join(output_lines[-20:]), file=sys.stderr)
             return child.returncode
+        print(
+            f"  the run printed {len(output_lines)} lines; "
+            f"the last: {output_lines[-1] if output_lines else ''}"
+        )
         fps = frames / seconds
         print(
             f"replayed {frames} frames through {args.variant} in {seconds:.0f} s ({fps:.1f} fps), "

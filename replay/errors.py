@@ -19,3 +19,7 @@ class InputError(Exception):
         self.path = str(path)
         self.problem = _LINE_BREAKS.sub(" ", problem).strip()
         super().__init__(f"{self.path}: {self.problem}")
+
+
+class DamagedFrame(Exception):
+    """One frame whose pixels do not decode: the reader skips it with a warning and goes on."""

@@ -30,7 +30,7 @@ from mcap_protobuf.decoder import DecoderFactory as ProtobufDecoderFactory
 from mcap_ros2.decoder import DecoderFactory as Ros2DecoderFactory
 
 from replay.camera_files import camera_from_intrinsics, choose_camera
-from replay.errors import InputError
+from replay.errors import DamagedFrame, InputError
 from replay.frames import Frame, ReadProblems, TopicInfo, VideoSample
 from replay.ground_truth import GroundTruth
 from replay.readers.images import decode_compressed, decode_raw
@@ -499,7 +499,10 @@ class McapRecording:
             number, log_time, message = pending
             gt = truth.get(log_time)
             if video is None:
-                yield self._frame(number, log_time, message, gt)
+                try:
+                    yield self._frame(number, log_time, message, gt)
+                except DamagedFrame as exc:
+                    stream._problem(str(exc))  # one damaged frame costs that frame, not the drive
             else:
                 yield from (f for f in video.feed(number, log_time, message, gt) if f.index >= start)
 
@@ -563,7 +566,7 @@ class McapRecording:
                     is_bigendian=bool(getattr(message, "is_bigendian", False)),
                 )
         except ValueError as exc:
-            raise InputError(self.path, f"frame {index} on {self.image_topic}: {exc}") from None
+            raise DamagedFrame(f"frame {index} on {self.image_topic} skipped: {exc}") from None
         return Frame(index=index, timestamp_ns=stamp, image=image, jpeg=jpeg, ground_truth=truth)
 
 

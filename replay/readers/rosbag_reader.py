@@ -45,7 +45,7 @@ from rosbags.typesys.msg import normalize_msgtype
 from rosbags.typesys.store import Typestore
 
 from replay.camera_files import camera_from_intrinsics, choose_camera
-from replay.errors import InputError
+from replay.errors import DamagedFrame, InputError
 from replay.frames import Frame, ReadProblems, TopicInfo
 from replay.readers.images import decode_compressed, decode_raw
 from stages.camera import CameraModel
@@ -589,7 +589,10 @@ class RosbagRecording:
                 if stop is not None and index >= stop:
                     return
                 if index >= start:
-                    yield self._frame(index, time_ns, message)
+                    try:
+                        yield self._frame(index, time_ns, message)
+                    except DamagedFrame as exc:
+                        self._report(str(exc))  # one damaged frame costs that frame, not the drive
         except _ReadStopped as exc:
             problem = f"reading stopped after {index + 1} frames: {exc}"
             if problem not in self.problems.messages:
@@ -615,7 +618,7 @@ class RosbagRecording:
                     is_bigendian=bool(message.is_bigendian),
                 )
         except ValueError as exc:
-            raise InputError(self.path, f"frame {index} on {self.image_topic}: {exc}") from None
+            raise DamagedFrame(f"frame {index} on {self.image_topic} skipped: {exc}") from None
         except (AttributeError, TypeError) as exc:
             # A cut bag is decoded with the definitions it carries: a damaged one can name the
             # Image fields differently, so the message lacks (or mistypes) what a frame needs.

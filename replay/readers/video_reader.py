@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import sys
 from collections.abc import Iterator
 from pathlib import Path
 
@@ -90,7 +91,13 @@ class ImageFolderRecording:
     def frames(self, start: int = 0, stop: int | None = None) -> Iterator[Frame]:
         for index, file in enumerate(self._files[start:stop], start=start):
             image = cv2.imread(str(file), cv2.IMREAD_COLOR)
-            if image is None:
-                raise InputError(file, "unreadable image")
+            if image is None or image.shape[:2] != (self.camera.height, self.camera.width):
+                # One broken file costs that frame, not the drive; it is said once and counted.
+                what = "unreadable image" if image is None else f"image is {image.shape[1]}x{image.shape[0]}"
+                problem = f"frame {index} ({file.name}) skipped: {what}"
+                if problem not in self.problems.messages:
+                    print(f"replay: warning: {self.path}: {problem}", file=sys.stderr)
+                    self.problems.add(problem)
+                continue
             jpeg = file.read_bytes() if file.suffix.lower() in (".jpg", ".jpeg") else None
             yield Frame(index=index, timestamp_ns=round(index * 1e9 / self.fps), image=image, jpeg=jpeg)
