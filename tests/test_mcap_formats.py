@@ -312,3 +312,35 @@ def test_corrupt_chunk_is_skipped_and_counted(tmp_path: Path) -> None:
     )
     assert result.returncode == 0 and "Traceback" not in result.stderr
     assert "1 read problem(s)" in result.stderr and "corrupt chunk" in result.stderr
+
+
+ROS2_TIME = """================================================================================
+MSG: builtin_interfaces/Time
+int32 sec
+uint32 nanosec
+"""
+
+
+def test_foxglove_msgs_video_recorded_from_ros2(tmp_path: Path) -> None:
+    """foxglove_msgs/msg/CompressedVideo in CDR: what ros2 bag records from foxglove_bridge users."""
+    from mcap_ros2.writer import Writer as Ros2Writer
+
+    definition = (
+        "builtin_interfaces/Time timestamp\nstring frame_id\nuint8[] data\nstring format\n" + ROS2_TIME
+    )
+    path = tmp_path / "ros2_video.mcap"
+    with open(path, "wb") as stream:
+        writer = Ros2Writer(stream)
+        schema = writer.register_msgdef("foxglove_msgs/msg/CompressedVideo", definition)
+        for i, packet in enumerate(encode_stream("libx264")):
+            ns = stamp(i)
+            message = {
+                "timestamp": {"sec": ns // 1_000_000_000, "nanosec": ns % 1_000_000_000},
+                "frame_id": "cam",
+                "data": packet,
+                "format": "h264",
+            }
+            writer.write_message("/cam/video", schema, message, log_time=ns, publish_time=ns)
+        writer.finish()
+    frames = _assert_frames_match(path, tolerance=6.0)
+    assert frames[0].video is not None and frames[0].video.is_keyframe

@@ -37,9 +37,15 @@ from replay.readers.images import decode_compressed, decode_raw
 from replay.readers.video_decode import VideoDecoder, is_keyframe
 from stages.camera import CameraModel
 
-COMPRESSED_SCHEMAS = {"foxglove.CompressedImage", "sensor_msgs/msg/CompressedImage"}
-RAW_SCHEMAS = {"foxglove.RawImage", "sensor_msgs/msg/Image"}
-VIDEO_SCHEMAS = {"foxglove.CompressedVideo"}
+# Foxglove's schemas come in protobuf (foxglove.X) and as ROS 2 messages (foxglove_msgs/msg/X,
+# what foxglove_bridge users record with ros2 bag); both are read.
+COMPRESSED_SCHEMAS = {
+    "foxglove.CompressedImage",
+    "foxglove_msgs/msg/CompressedImage",
+    "sensor_msgs/msg/CompressedImage",
+}
+RAW_SCHEMAS = {"foxglove.RawImage", "foxglove_msgs/msg/RawImage", "sensor_msgs/msg/Image"}
+VIDEO_SCHEMAS = {"foxglove.CompressedVideo", "foxglove_msgs/msg/CompressedVideo"}
 IMAGE_SCHEMAS = COMPRESSED_SCHEMAS | RAW_SCHEMAS | VIDEO_SCHEMAS
 CALIBRATION_SCHEMAS = {"foxglove.CameraCalibration", "sensor_msgs/msg/CameraInfo"}
 GROUND_TRUTH_TOPIC = "/ground_truth"
@@ -112,9 +118,17 @@ class _Scan:
 
 
 def _stamp_ns(message: Any, fallback: int) -> int:
-    """Sensor timestamp of a Foxglove (timestamp) or ROS 2 (header.stamp) message."""
-    if hasattr(message, "timestamp") and message.HasField("timestamp"):
-        return message.timestamp.seconds * 1_000_000_000 + message.timestamp.nanos
+    """Sensor timestamp of a Foxglove (timestamp: protobuf or ROS 2 time) or ROS 2 (header.stamp)
+    message; the log time when the message has none."""
+    stamp = getattr(message, "timestamp", None)
+    if stamp is not None:
+        if hasattr(message, "HasField"):  # protobuf
+            if message.HasField("timestamp"):
+                return stamp.seconds * 1_000_000_000 + stamp.nanos
+        else:  # foxglove_msgs in ROS 2: builtin_interfaces/Time
+            ns = stamp.sec * 1_000_000_000 + stamp.nanosec
+            if ns:
+                return ns
     header = getattr(message, "header", None)
     if header is not None:
         ns = header.stamp.sec * 1_000_000_000 + header.stamp.nanosec
