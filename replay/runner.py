@@ -4,21 +4,24 @@ from __future__ import annotations
 
 import hashlib
 import json
+import queue
 import shutil
 import signal
 import subprocess
 import sys
+import threading
 import time
 from collections.abc import Callable, Iterator
-from contextlib import contextmanager
+from concurrent.futures import ThreadPoolExecutor
+from contextlib import contextmanager, suppress
 from dataclasses import dataclass, replace
 from pathlib import Path
-from typing import Literal
+from typing import Any, Literal
 
 import rerun as rr
 
 from replay.blueprint import build_blueprint
-from replay.frames import Recording
+from replay.frames import Frame, Recording
 from replay.manifest import INFO_ENTITY, PROPERTY, RunManifest, make_manifest, manifest_markdown
 from replay.markers import RunScore, score_run
 from replay.markers_log import log_markers, marker_views
@@ -203,6 +206,50 @@ def _serve_until_interrupted(
         time.sleep(0.2)
 
 
+def prefetched(frames: Iterator[Frame], depth: int = 2) -> Iterator[Frame]:
+    """``frames`` read and decoded on a thread, ``depth`` ahead of the consumer: decoding the
+    next frame overlaps the stages of this one. Errors of the reader come out where the frame
+    would have; stopping early (break, an exception) stops the reader at its next frame."""
+    buffer: queue.Queue[tuple[str, Any]] = queue.Queue(maxsize=depth)
+    done = threading.Event()
+
+    def read() -> None:
+        try:
+            for frame in frames:
+                while not done.is_set():
+                    try:
+                        buffer.put(("frame", frame), timeout=0.1)
+                        break
+                    except queue.Full:
+                        continue
+                if done.is_set():
+                    return
+            buffer.put(("end", None))
+        except BaseException as exc:  # handed to the consumer, raised there
+            buffer.put(("error", exc))
+        finally:
+            close = getattr(frames, "close", None)
+            if close is not None:
+                close()
+
+    reader = threading.Thread(target=read, name="replay-reader", daemon=True)
+    reader.start()
+    try:
+        while True:
+            kind, item = buffer.get()
+            if kind == "end":
+                return
+            if kind == "error":
+                raise item
+            yield item
+    finally:
+        done.set()
+        while reader.is_alive():  # unblock a reader waiting on a full buffer
+            with suppress(queue.Empty):
+                buffer.get_nowait()
+            reader.join(timeout=0.05)
+
+
 def run_recording(
     recording: Recording,
     variants: list[Variant],
@@ -304,8 +351,11 @@ def _run(
     flushed = began
     # Started here, so that the finally below always stops it.
     web = _start_web_viewer(live, url) if live is not None and live.mode == "serve-web" and url else None
+    # Variants run side by side on threads (numpy, OpenCV and onnxruntime release the GIL in their
+    # heavy calls); every rr.log stays on this thread, whose time the frame was set on, in order.
+    workers = ThreadPoolExecutor(max_workers=len(pipelines)) if len(pipelines) > 1 else None
     try:
-        for frame in recording.frames(start, stop):
+        for frame in prefetched(recording.frames(start, stop)):
             if stop_request.requested:
                 interrupted = True
                 break
@@ -319,8 +369,12 @@ def _run(
                     truth = {"collision_frame": frame.ground_truth.collision_frame}
                     rec.send_property(TRUTH_PROPERTY, rr.AnyValues(json=json.dumps(truth)))
                 truth_logger.log(rec, frame.ground_truth)
-            for pipeline in pipelines:
-                results = pipeline.process(frame)
+            if workers is not None:
+                outputs = [workers.submit(p.process, frame) for p in pipelines]
+                per_variant = [future.result() for future in outputs]
+            else:
+                per_variant = [p.process(frame) for p in pipelines]
+            for pipeline, results in zip(pipelines, per_variant, strict=True):
                 for stage, result in results.items():
                     result_logger.log(f"/{pipeline.variant.name}/{stage}", result)
             count += 1
@@ -335,6 +389,8 @@ def _run(
     except KeyboardInterrupt:
         interrupted = True
     finally:
+        if workers is not None:
+            workers.shutdown(wait=True, cancel_futures=True)
         seconds = time.perf_counter() - began
         reason = stop_request.reason if interrupted else None
         images.close()
