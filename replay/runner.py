@@ -264,6 +264,7 @@ def run_recording(
     report_frames: tuple[int, int] | None = None,
     camera_toml: str | None = None,
     video: bool = False,
+    parallel: bool = True,
 ) -> RunSummary:
     """Replay ``recording`` through every variant, logging frames, ground truth and stage results,
     the run's manifest (``replay.manifest``) and, at the end, its markers (``replay.markers``).
@@ -271,7 +272,9 @@ def run_recording(
     Ctrl-C or SIGTERM, at any moment, stops before the next frame and still finishes a readable
     .rrd of the frames processed, its manifest marked partial with the signal that stopped it.
     ``video`` logs the camera and the stabilised frames as H.264 ``VideoStream`` instead of JPEG
-    (a recording's own H.264/H.265 packets are passed through either way).
+    (a recording's own H.264/H.265 packets are passed through either way). ``parallel`` (the
+    default) runs the variants on threads and decodes ahead; False does all in turn on one thread
+    (the baseline of bench/bench_ab.py; the logged values are the same).
     """
     # Installed before any output, so a signal during start-up also ends in a finished .rrd.
     with StopRequest().installed() as stop_request:
@@ -289,6 +292,7 @@ def run_recording(
             report_frames=report_frames,
             camera_toml=camera_toml,
             video=video,
+            parallel=parallel,
         )
 
 
@@ -307,6 +311,7 @@ def _run(
     report_frames: tuple[int, int] | None,
     camera_toml: str | None,
     video: bool,
+    parallel: bool,
 ) -> RunSummary:
     # Builds and checks every stage before any output.
     pipelines = [Pipeline(v, recording.camera) for v in variants]
@@ -353,9 +358,10 @@ def _run(
     web = _start_web_viewer(live, url) if live is not None and live.mode == "serve-web" and url else None
     # Variants run side by side on threads (numpy, OpenCV and onnxruntime release the GIL in their
     # heavy calls); every rr.log stays on this thread, whose time the frame was set on, in order.
-    workers = ThreadPoolExecutor(max_workers=len(pipelines)) if len(pipelines) > 1 else None
+    workers = ThreadPoolExecutor(max_workers=len(pipelines)) if parallel and len(pipelines) > 1 else None
     try:
-        for frame in prefetched(recording.frames(start, stop)):
+        frames = recording.frames(start, stop)
+        for frame in prefetched(frames) if parallel else frames:
             if stop_request.requested:
                 interrupted = True
                 break
