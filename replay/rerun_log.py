@@ -114,6 +114,13 @@ def series_style(rec: rr.RecordingStream, path: str, name: str, **style: Any) ->
     rec.log(path, rr.SeriesLines(names=name, **style), static=True)
 
 
+def track_class_ids(track_ids: Any) -> np.ndarray:
+    """Track ids as Rerun class ids (uint16, which picks each track's colour): a long drive's ids
+    pass 65,535 (a 30-minute drive reaches 100,000) and would be refused, box and all, with a
+    warning per frame; wrapped, ids 65,536 apart share a colour."""
+    return np.asarray(list(track_ids), dtype=np.int64).reshape(-1) % 65536
+
+
 def boxes_array(array: Any) -> np.ndarray:
     """Boxes as an (N, 4) float32 array, also for an empty list."""
     return np.asarray(array, dtype=np.float32).reshape(-1, 4)

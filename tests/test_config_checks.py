@@ -127,3 +127,26 @@ def test_no_code_runs_from_input_files() -> None:
         if forbidden.search(line)
     ]
     assert not hits, hits
+
+
+def test_track_ids_past_uint16_still_draw(tmp_path: Path) -> None:
+    """A 30-minute drive's track ids pass 65,535 (the soak reached 101,735): Rerun's class ids are
+    uint16 and refused the whole component, with a warning on every frame, until they wrapped."""
+    import warnings
+
+    import rerun as rr
+
+    from replay.rerun_log import track_class_ids, xyxy_boxes
+    from tests.conftest import read_rrd
+
+    ids = track_class_ids([3, 65_535, 65_536, 101_735])
+    assert ids.tolist() == [3, 65_535, 0, 101_735 - 65_536]
+    rec = rr.RecordingStream("class_ids_test")
+    rec.save(str(tmp_path / "ids.rrd"))
+    rec.set_time("frame", sequence=0)
+    with warnings.catch_warnings():
+        warnings.simplefilter("error")  # a RerunWarning here would be the old bug
+        rec.log("/boxes", xyxy_boxes([[0, 0, 1, 1]] * 4, class_ids=ids))
+    rec.disconnect()
+    frame = read_rrd(tmp_path / "ids.rrd", "/boxes")
+    assert list(frame["/boxes:Boxes2D:class_ids"].iloc[0]) == ids.tolist()

@@ -19,6 +19,7 @@ from replay.rerun_log import (
     event_state,
     log_result,
     series_style,
+    track_class_ids,
     xyxy_boxes,
 )
 from stages.blindspot.box_tracking import BoxTrackingResult
@@ -162,7 +163,7 @@ def _(result: BoxTrackingResult, rec: rr.RecordingStream, prefix: str) -> None:
         f"{prefix}/boxes",
         xyxy_boxes(
             [t.box for t in tracks],
-            class_ids=[t.track_id for t in tracks],
+            class_ids=track_class_ids(t.track_id for t in tracks),
             labels=[f"#{t.track_id} {t.class_name}" for t in tracks],
             show_labels=False,
         ),

@@ -15,6 +15,7 @@ from replay.rerun_log import (
     frame_images,
     log_result,
     series_style,
+    track_class_ids,
     xyxy_boxes,
 )
 from stages.looming.lgmd import LGMDResult
@@ -211,7 +212,7 @@ def _(result: TrackingResult, rec: rr.RecordingStream, prefix: str) -> None:
         f"{prefix}/boxes",
         xyxy_boxes(
             [t.box for t in tracks],
-            class_ids=[t.track_id for t in tracks],
+            class_ids=track_class_ids(t.track_id for t in tracks),
             labels=[
                 f"#{t.track_id} dir {t.direction:+.2f} slope {t.slope:+.2f} growth {t.expansion_rate:+.2f}/s"
                 for t in tracks
@@ -222,7 +223,7 @@ def _(result: TrackingResult, rec: rr.RecordingStream, prefix: str) -> None:
     curves = [np.asarray(t.history, np.float32) for t in tracks if len(t.history) >= 2]
     rec.log(
         f"{prefix}/curves",
-        rr.LineStrips2D(curves, class_ids=[t.track_id for t in tracks if len(t.history) >= 2]),
+        rr.LineStrips2D(curves, class_ids=track_class_ids(t.track_id for t in tracks if len(t.history) >= 2)),
     )
     rec.log(f"{prefix}/count", rr.Scalars(float(len(tracks))))
 
