@@ -2,6 +2,8 @@
 
 from __future__ import annotations
 
+from typing import Any
+
 import cv2
 import numpy as np
 
@@ -64,3 +66,24 @@ def decode_raw(
         rows = _to_8bit(rows, is_bigendian)
     image = rows.reshape(height, width, channels) if channels > 1 else rows.reshape(height, width)
     return np.ascontiguousarray(image) if conversion is None else cv2.cvtColor(image, conversion)
+
+
+def decode_image_message(message: Any, compressed: bool) -> tuple[np.ndarray, bytes | None]:
+    """BGR pixels of a CompressedImage or a raw Image message (Foxglove or ROS, any decoder's
+    objects with the schema's field names), and its own JPEG bytes when it carries them.
+    Raises ValueError when the pixels do not decode."""
+    if compressed:
+        data = bytes(message.data)
+        image = decode_compressed(data)
+        if image is None:
+            raise ValueError(f"image data does not decode (format {message.format!r})")
+        return image, data if data[:2] == b"\xff\xd8" else None
+    image = decode_raw(
+        bytes(message.data),
+        int(message.width),
+        int(message.height),
+        int(message.step),
+        message.encoding,
+        is_bigendian=bool(getattr(message, "is_bigendian", False)),
+    )
+    return image, None

@@ -33,7 +33,7 @@ from replay.camera_files import camera_from_intrinsics, choose_camera
 from replay.errors import DamagedFrame, InputError
 from replay.frames import Frame, ReadProblems, TopicInfo, VideoSample
 from replay.ground_truth import GroundTruth
-from replay.readers.images import decode_compressed, decode_raw
+from replay.readers.images import decode_image_message
 from replay.readers.video_decode import VideoDecoder, is_keyframe
 from stages.camera import CameraModel
 
@@ -561,24 +561,8 @@ class McapRecording:
 
     def _frame(self, index: int, log_time: int, message: Any, truth: GroundTruth | None) -> Frame:
         stamp = _stamp_ns(message, log_time)
-        jpeg = None
         try:
-            if self._image_schema in COMPRESSED_SCHEMAS:
-                data = bytes(message.data)
-                image = decode_compressed(data)
-                if image is None:
-                    raise ValueError(f"image data does not decode (format {message.format!r})")
-                if data[:2] == b"\xff\xd8":
-                    jpeg = data
-            else:
-                image = decode_raw(
-                    bytes(message.data),
-                    message.width,
-                    message.height,
-                    message.step,
-                    message.encoding,
-                    is_bigendian=bool(getattr(message, "is_bigendian", False)),
-                )
+            image, jpeg = decode_image_message(message, self._image_schema in COMPRESSED_SCHEMAS)
         except ValueError as exc:
             raise DamagedFrame(f"frame {index} on {self.image_topic} skipped: {exc}") from None
         return Frame(index=index, timestamp_ns=stamp, image=image, jpeg=jpeg, ground_truth=truth)

@@ -47,7 +47,7 @@ from rosbags.typesys.store import Typestore
 from replay.camera_files import camera_from_intrinsics, choose_camera
 from replay.errors import DamagedFrame, InputError
 from replay.frames import Frame, ReadProblems, TopicInfo
-from replay.readers.images import decode_compressed, decode_raw
+from replay.readers.images import decode_image_message
 from stages.camera import CameraModel
 
 IMAGE_TYPE = "sensor_msgs/msg/Image"
@@ -599,24 +599,8 @@ class RosbagRecording:
                 self._report(problem)
 
     def _frame(self, index: int, time_ns: int, message: Any) -> Frame:
-        jpeg = None
         try:
-            if self._image_type == COMPRESSED_TYPE:
-                data = bytes(message.data)
-                image = decode_compressed(data)
-                if image is None:
-                    raise ValueError(f"image data does not decode (format {message.format!r})")
-                if data[:2] == b"\xff\xd8":
-                    jpeg = data
-            else:
-                image = decode_raw(
-                    bytes(message.data),
-                    int(message.width),
-                    int(message.height),
-                    int(message.step),
-                    message.encoding,
-                    is_bigendian=bool(message.is_bigendian),
-                )
+            image, jpeg = decode_image_message(message, self._image_type == COMPRESSED_TYPE)
         except ValueError as exc:
             raise DamagedFrame(f"frame {index} on {self.image_topic} skipped: {exc}") from None
         except (AttributeError, TypeError) as exc:
