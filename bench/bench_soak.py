@@ -114,6 +114,7 @@ def main() -> int:
             f"replayed {frames} frames through {args.variant} in {seconds:.0f} s ({fps:.1f} fps), "
             f".rrd {rrd.stat().st_size / 2**30:.2f} GiB"
         )
+        samples = [s for s in samples if s[1] > 0]  # a last sample of the exited child reads 0
         t = np.array([s[0] for s in samples])
         rss = np.array([s[1] for s in samples])
         # Past start-up (imports, first chunks) and before the end, where the run reads its own
@@ -121,10 +122,18 @@ def main() -> int:
         steady = (t > 10.0) & (t < 0.95 * t[-1])
         frame_at = t * fps
         slope = np.polyfit(frame_at[steady], rss[steady], 1)[0] * 10_000 if steady.sum() > 2 else float("nan")
-        for label, fraction in (("start", 0.0), ("10 %", 0.1), ("50 %", 0.5), ("end", 1.0)):
+        # The runner's flushes space out over its first 7 minutes (replay/runner.py,
+        # flush_interval_s); from then on what waits in memory for a flush no longer grows.
+        settled = (t > min(420.0, 0.25 * t[-1])) & (t < 0.95 * t[-1])
+        late = (
+            np.polyfit(frame_at[settled], rss[settled], 1)[0] * 10_000 if settled.sum() > 2 else float("nan")
+        )
+        for label, fraction in (("start", 0.0), ("10 %", 0.1), ("25 %", 0.25), ("50 %", 0.5), ("95 %", 0.95)):
             i = min(len(rss) - 1, int(np.searchsorted(t, 10.0 + fraction * (t[-1] - 10.0))))
             print(f"  RSS at {label:5} (frame ~{frame_at[i]:6.0f}): {rss[i]:7.1f} MB")
         print(f"  slope from start-up to 95 %: {slope:+.1f} MB per 10,000 frames; peak {rss.max():.1f} MB")
+        print(f"  slope once the flush interval has settled, to 95 %: {late:+.1f} MB per 10,000 frames")
+        print("  (the last 5 %: the run reads its own .rrd back to score its markers)")
     return 0
 
 

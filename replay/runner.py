@@ -38,13 +38,27 @@ from replay.variants import Variant
 
 APPLICATION_ID = "adas_replay"
 SUMMARY_ENTITY = "/markers/summary"
-# Fewer, larger chunks: every chunk costs the .rrd writer a footer entry kept in memory until the
-# end, and the default 200 ms tick cut a 2000-frame run of two variants into enough of them to
-# grow RSS by ~600 MB (2 s: +80 MB). A kill -9 loses up to the last 2 s (Ctrl-C, SIGTERM: nothing).
-BATCHER = rr.ChunkBatcherConfig(flush_tick=2.0, flush_num_bytes=8 * 2**20)
-# The batcher's first tick reaches the file only ~4 s into a run; flushing on the same 2 s cadence
-# from the frame loop keeps that promise from the start, at no extra chunks.
-FLUSH_EVERY_S = 2.0
+# Chunks are cut by our own flushes (below) and by size, never by the batcher's clock. Every chunk
+# costs the .rrd writer a footer entry (~1.1 KB, measured) held in memory until the end, and a run
+# has ~150 entities: a flush every 2 s grew RSS by 48 MB per 10,000 frames on the 30-minute soak.
+# What waits for a flush costs memory too (the scalars of ~150 entities, ~1 MB/s): flushes every
+# 60 s held ~60 MB more. The size limit applies per entity (measured): it splits only the big
+# image streams, so it bounds what they hold without multiplying the small chunks.
+BATCHER = rr.ChunkBatcherConfig(flush_tick=3600.0, flush_num_bytes=8 * 2**20, flush_num_rows=2**40)
+
+
+def flush_interval_s(elapsed_s: float) -> float:
+    """Seconds until the next flush: 2 s at first, then 5 % of the run so far, at most 20 s.
+
+    Short runs reach the file within 2 s as before; a long one flushes every 20 s from its 7th
+    minute on, which keeps both the footer index (~30 MB an hour at ~150 entities) and what
+    waits in memory (~20 MB) small. A kill -9 loses at most that interval's frames; Ctrl-C and
+    SIGTERM lose nothing.
+    """
+    return min(max(FLUSH_FIRST_S, FLUSH_FRACTION * elapsed_s), FLUSH_MAX_S)
+
+
+FLUSH_FIRST_S, FLUSH_FRACTION, FLUSH_MAX_S = 2.0, 0.05, 20.0
 # What a run's manifest says until its end rewrites it: all a kill -9 leaves behind.
 NOT_FINISHED = "not finished: the process ended before the run did"
 LiveMode = Literal["spawn", "serve-web", "connect"]
@@ -386,9 +400,10 @@ def _run(
             count += 1
             if progress is not None:
                 progress(count)
-            if time.perf_counter() - flushed >= FLUSH_EVERY_S:
+            now = time.perf_counter()
+            if now - flushed >= flush_interval_s(now - began):
                 rec.flush(timeout_sec=0)  # starts the write, does not wait for it
-                flushed = time.perf_counter()
+                flushed = now
         # A signal during the last frame still stops the command (no serving, no next recording):
         # counted as an interruption, though the range may be whole.
         interrupted = interrupted or stop_request.requested

@@ -262,3 +262,48 @@ def test_deterministic() -> None:
 def test_params_are_validated(fields: dict) -> None:
     with pytest.raises(ValueError):
         BoxTrackerParams(**fields)
+
+
+def test_coasting_between_detections_keeps_tracks_and_their_motion() -> None:
+    """detect_every > 1: frames without a detector run move tracks on their prediction and count
+    no miss, so a track outlives max_misses skipped frames and is where the car is when the next
+    detection comes (within 1 px for a constant-velocity car)."""
+    params = BoxTrackerParams(size_scaled_noise=False, measurement_noise_px=1.0, max_misses=2)
+    tracker = BoxTracker(params)
+    velocity = np.array([3.0, 1.0])
+    every = 4  # more skipped frames in a row than max_misses
+    for t in range(60):
+        truth = np.array([100.0, 150.0]) + velocity * t
+        if t % every:
+            result = tracker.coast()
+            assert result.births == () and result.deaths == ()
+        else:
+            result = step(tracker, [xyxy(*truth, 60.0, 40.0)])
+        if t >= 3 * every:
+            (track,) = result.tracks
+            assert track.track_id == 1
+            assert track.misses == 0  # a skipped frame is not a miss
+            if t % every == every - 1 and t >= 40:  # the last coasted frame before a detection
+                assert np.linalg.norm(centre(track.box) - truth) < 1.0
+
+
+def test_detect_every_is_checked_and_skips_the_network() -> None:
+    from dataclasses import replace
+
+    from replay.frames import Frame
+    from replay.pipeline import Pipeline
+    from replay.stacks.blindspot.wiring import DetectorStageParams
+    from replay.synth import make_scenario, synthesize
+    from replay.variants import build_params, load_variant
+
+    with pytest.raises(Exception, match="detect_every"):
+        build_params(DetectorStageParams, {"detect_every": 0}, "test.toml", "detector")
+    base = load_variant("bsd_baseline")
+    stages = tuple((s, {**v, "detect_every": 3} if s == "detector" else v) for s, v in base.stages)
+    scenario = make_scenario("bsd_highway", seed=3, n_frames=9)
+    pipeline = Pipeline(replace(base, stages=stages), scenario.camera)
+    skipped = []
+    for synth in synthesize(scenario):
+        results = pipeline.process(Frame(synth.index, synth.timestamp_ns, synth.image))
+        skipped.append(results["detector"].skipped)
+    assert skipped == [False, True, True] * 3

@@ -404,6 +404,17 @@ class BoxTracker:
         tracks = sorted((self._report(s) for s in self._states if s.track_id is not None), key=_track_id)
         return BoxTrackingResult(tracks=tuple(tracks), births=tuple(births), deaths=tuple(sorted(deaths)))
 
+    def coast(self) -> BoxTrackingResult:
+        """A frame the detector skipped (``detect_every`` > 1): every track moves on its
+        prediction, and nothing counts as a miss, a hit, a birth or a death: no detection was
+        looked for. The boxes are the priors, reported like a missed track's."""
+        for state in self._states:
+            state.predicted_box = state.kf.predict()
+            state.age += 1
+            state.detection_index = None
+        tracks = sorted((self._report(s) for s in self._states if s.track_id is not None), key=_track_id)
+        return BoxTrackingResult(tracks=tuple(tracks), births=(), deaths=())
+
     @staticmethod
     def _report(state: _State) -> Track:
         assert state.track_id is not None

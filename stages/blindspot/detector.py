@@ -138,9 +138,12 @@ class Detections:
     source: np.ndarray  # (N,) int8: 0 whole-frame pass, 1 ROI pass
     roi: tuple[float, float, float, float] | None = None  # the ROI used, xyxy frame pixels
     raw_count: int = 0  # candidates >= score_threshold before class filter, merge and NMS
+    skipped: bool = False  # the network did not run on this frame (a detection cadence above 1)
 
     @staticmethod
-    def empty(roi: tuple[float, float, float, float] | None = None, raw_count: int = 0) -> Detections:
+    def empty(
+        roi: tuple[float, float, float, float] | None = None, raw_count: int = 0, skipped: bool = False
+    ) -> Detections:
         return Detections(
             boxes=np.zeros((0, 4), np.float32),
             scores=np.zeros(0, np.float32),
@@ -149,6 +152,7 @@ class Detections:
             source=np.zeros(0, np.int8),
             roi=roi,
             raw_count=raw_count,
+            skipped=skipped,
         )
 
     def __len__(self) -> int:

@@ -87,21 +87,50 @@ def estimate_advance(
     activity = np.mean(np.abs(small_prev[first_row:] - region), axis=1)
     textured &= (activity >= 0.25 * np.median(activity))[:, None]
     height, width = small_prev.shape
+    # Only the textured pixels count, so the warp is evaluated at those alone, for every q of a
+    # grid in one cv2.remap over an (n_q, n_points) map: the same bilinear samples as warping the
+    # whole region once per q (58 remaps and maps per frame before), in half the time.
+    rows, cols = np.nonzero(textured)
+    offset = (k - 1) / 2.0  # pixel centres of the half-size image in full-frame pixels
+    below = ((rows + first_row) * k + offset - horizon_row).astype(np.float32)  # > 0: under the horizon
+    along = (cols * k + offset - cx).astype(np.float32)
+    values = region[rows, cols]
+    # A sample lies inside the earlier frame for the scales s in [s_low, s_high] (per point):
+    # 0 <= (h + below s - offset) / k <= height - 1, and the same for x with ``along``.
+    with np.errstate(divide="ignore"):
+        y_high = ((height - 1) * k + offset - horizon_row) / below
+        y_low = (offset - horizon_row) / below
+        x_a = (offset - cx) / along
+        x_b = ((width - 1) * k + offset - cx) / along
+    x_low = np.where(along > 0, x_a, np.where(along < 0, x_b, -np.inf))
+    x_high = np.where(along > 0, x_b, np.where(along < 0, x_a, np.inf))
+    s_low = np.maximum(y_low, x_low).astype(np.float32)
+    s_high = np.minimum(y_high, x_high).astype(np.float32)
 
-    def cost(q: float) -> float:
-        map_x, map_y, _ = road_maps(region.shape, horizon_row - first_row * k, cx, q, scale=k)
-        map_y = map_y + first_row
+    def costs(qs: np.ndarray) -> np.ndarray:
+        """Mean absolute difference over the textured samples, for each q."""
+        s = 1.0 / (1.0 + qs.astype(np.float32)[:, None] * below[None, :])
+        map_x = along * s
+        map_x += np.float32(cx - offset)
+        map_x *= np.float32(1.0 / k)
+        map_y = below * s
+        map_y += np.float32(horizon_row - offset)
+        map_y *= np.float32(1.0 / k)
         warped = cv2.remap(small_prev, map_x, map_y, cv2.INTER_LINEAR, borderMode=cv2.BORDER_REPLICATE)
-        inside = textured & (map_y >= 0) & (map_y <= height - 1) & (map_x >= 0) & (map_x <= width - 1)
-        if inside.sum() < 0.25 * textured.sum():
-            return np.inf
-        return float(np.mean(np.abs(warped - region)[inside]))
+        inside = (s >= s_low) & (s <= s_high)
+        error = np.abs(warped - values)
+        error *= inside
+        count = np.count_nonzero(inside, axis=1)
+        enough = count >= 0.25 * s.shape[1]
+        return np.where(enough, error.sum(axis=1) / np.maximum(count, 1), np.inf)
 
+    # Coarse grid, then fine. (Sampling a quarter or half of the points for the coarse grid
+    # changed q on 11 and 5 of 174 frame pairs, by up to half the range: not done.)
     grid = np.linspace(-q_max, q_max, 2 * steps + 1)
-    best = grid[int(np.argmin([cost(q) for q in grid]))]
+    best = grid[int(np.argmin(costs(grid)))]
     step = grid[1] - grid[0]
     fine = np.linspace(best - step, best + step, 9)
-    return float(fine[int(np.argmin([cost(q) for q in fine]))])
+    return float(fine[int(np.argmin(costs(fine)))])
 
 
 def compensate_road(

@@ -116,7 +116,8 @@ def psnr(a: np.ndarray, b: np.ndarray, border: int = 0, max_value: float = 255.0
     if border:
         a = a[border:-border, border:-border]
         b = b[border:-border, border:-border]
-    mse = float(np.mean((a.astype(np.float64) - b.astype(np.float64)) ** 2))
+    # cv2.norm sums the squares in double precision without float64 copies of the frames.
+    mse = cv2.norm(a, b, cv2.NORM_L2SQR) / a.size
     return math.inf if mse == 0.0 else 10.0 * math.log10(max_value**2 / mse)
 
 

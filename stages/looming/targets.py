@@ -144,8 +144,8 @@ def extract_foreground(
 
     difference = cv2.absdiff(previous, current)
     _, binary = cv2.threshold(difference, params.threshold, 255, cv2.THRESH_BINARY)
-    if valid is not None:
-        binary[~np.asarray(valid, dtype=bool)] = 0
+    if valid is not None:  # a multiply by the 0/1 bytes: boolean indexing costs 3 ms at 720p
+        np.multiply(binary, np.asarray(valid, dtype=bool).view(np.uint8), out=binary)
     # cv2's default border for erosion is the maximum value, so the image border itself does not
     # eat into an object touching it.
     erode = _kernel(params.erode_size)
@@ -163,11 +163,15 @@ def extract_foreground(
     boxes = np.stack(
         [x, y, x + stats[keep, cv2.CC_STAT_WIDTH], y + stats[keep, cv2.CC_STAT_HEIGHT]], axis=1
     ).reshape(-1, 4)
-    kept = np.zeros(stats.shape[0], dtype=bool)
-    kept[keep] = True
+    if len(keep) == stats.shape[0] - 1:  # nothing too small: the mask is the binary image itself
+        mask = binary > 0
+    else:
+        kept = np.zeros(stats.shape[0], dtype=bool)
+        kept[keep] = True
+        mask = kept[labels]
     return Foreground(
         difference=difference,
-        mask=kept[labels],
+        mask=mask,
         boxes=boxes,
         areas=stats[keep, cv2.CC_STAT_AREA].astype(np.int64),
     )

@@ -136,6 +136,9 @@ def _(result: VanishingPoint, rec: rr.RecordingStream, prefix: str) -> None:
 
 @log_result.register
 def _(result: Detections, rec: rr.RecordingStream, prefix: str) -> None:
+    if result.skipped:  # the network did not run: no boxes shown, no count (0 would be a claim)
+        rec.log(f"{prefix}/boxes", rr.Boxes2D.cleared())
+        return
     rec.log(
         f"{prefix}/boxes",
         xyxy_boxes(

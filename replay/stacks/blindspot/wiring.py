@@ -86,6 +86,15 @@ class DetectorStageParams(DetectorParams):
     roi_above_vp: float = LaneRoiParams.above_vp
     roi_margin: float = LaneRoiParams.margin
     roi_fallback_width: float = LaneRoiParams.fallback_width
+    # Run the network on every n-th frame only; the tracker coasts on its Kalman predictions in
+    # between (bench/bench_cadence.py: fps against recall on rendered drives). 1: every frame,
+    # as the paper does.
+    detect_every: int = 1
+
+    def __post_init__(self) -> None:
+        super().__post_init__()
+        if not isinstance(self.detect_every, int) or self.detect_every < 1:
+            raise ValueError(f"detect_every must be an integer >= 1, got {self.detect_every!r}")
 
     def roi_params(self) -> LaneRoiParams:
         return LaneRoiParams(
@@ -114,7 +123,12 @@ def _detector(params: DetectorStageParams, earlier: dict[str, Any]) -> StageRunn
     if params.input_mode == "lane_roi" and "vanishing" not in earlier:
         raise ValueError('input_mode = "lane_roi" needs [lanes] and [vanishing] before [detector]')
 
+    frames_seen = [0]
+
     def run(ctx: FrameContext) -> Detections:
+        frames_seen[0] += 1
+        if (frames_seen[0] - 1) % params.detect_every:
+            return Detections.empty(skipped=True)
         roi = None
         if params.input_mode == "lane_roi":
             camera = _camera(ctx)
@@ -134,6 +148,8 @@ def _tracking(params: BoxTrackerParams, earlier: dict[str, Any]) -> StageRunner:
 
     def run(ctx: FrameContext) -> BoxTrackingResult:
         detections: Detections = ctx.results["detector"]
+        if detections.skipped:
+            return tracker.coast()
         return tracker.update(
             detections.boxes, detections.scores, detections.class_ids, detections.class_names
         )

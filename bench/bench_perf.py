@@ -1,0 +1,370 @@
+"""Every stack's speed in one run, in the shape of seed 001's Table 4, each figure beside its
+baseline and the target of issue 12.
+
+    python bench/bench_perf.py [--frames 76] [--sizes 1280x720 640x480] [--stacks looming blindspot cascade]
+
+Frames: the real Udacity clip with two cars ahead (recordings/udacity_vehdet_test_video.mcap,
+38 frames at 1280x720), played forward then backward (no scene cut) to ``--frames``, and resized
+for each size. Every variant sees the same decoded frames, in one process, after two warm-up
+frames. Per variant: each stage's median and p95 ms, its logging's median (real rerun-sdk into a
+memory sink, drained as it goes: encoding and chunking, no disk), the stages' total, the fps of
+stages alone and with logging (decode and the camera's JPEG included), and the RSS peak above
+the process's start. Baselines measured on the same frames in the same run:
+
+- decode alone: reading and JPEG-decoding the recording (the ceiling of any stack);
+- vidstab (GFTT + smoothing window, the usual Python stabiliser) beside seed 000's
+  global motion + stabilisation;
+- a SORT-style tracker (bench/sort_baseline.py) on seed 001's detections beside its tracker;
+- OpenCV's own Haar cascade (haarcascade_frontalface_default.xml, 24x24, 25 stages) with the
+  same detectMultiScale settings beside seed 002's cascades;
+- a naive logger (one ``rr.log`` per item: every box, point and scalar its own call, images
+  raw) beside each stack's logging.
+"""
+
+from __future__ import annotations
+
+import argparse
+import dataclasses
+import statistics
+import sys
+import time
+from collections import defaultdict
+from pathlib import Path
+from typing import Any
+
+import cv2
+import numpy as np
+import psutil
+import rerun as rr
+
+ROOT = Path(__file__).resolve().parent.parent
+sys.path.insert(0, str(ROOT))
+sys.path.insert(0, str(ROOT / "bench"))
+
+from sort_baseline import SortTracker  # noqa: E402
+
+from replay.frames import Frame  # noqa: E402
+from replay.pipeline import Pipeline  # noqa: E402
+from replay.readers import open_recording  # noqa: E402
+from replay.rerun_log import ImageStreams, ResultLogger, encode_jpeg, set_frame_time  # noqa: E402
+from replay.variants import load_variant  # noqa: E402
+
+CLIP = ROOT / "recordings" / "udacity_vehdet_test_video.mcap"
+STACKS = {
+    "looming": ("seed 000", ["original", "improved"]),
+    "blindspot": ("seed 001", ["bsd_baseline", "bsd_proposed"]),
+    "cascade": ("seed 002", ["vj_passive", "vj_active"]),
+}
+# Issue 12's targets on this machine (2 cores), per variant, in ms per frame.
+TARGETS = {
+    ("looming", "1280x720"): ("stages <= 6 ms, logging <= 3 ms", 6.0, 3.0, None),
+    ("blindspot", "1280x720"): (">= 60 fps end to end", None, None, 60.0),
+    ("cascade", "640x480"): ("cascade + LK >= 60 fps", None, None, 60.0),
+}
+WARM_UP = 2
+
+
+def frames_at(size: tuple[int, int], count: int) -> tuple[list[Frame], Any, list[float]]:
+    """The clip's frames forward then backward to ``count``, at ``size``; and decode ms per frame."""
+    recording = open_recording(CLIP)
+    decode: list[float] = []
+    source: list[Frame] = []
+    reader = recording.frames()
+    while True:
+        began = time.perf_counter()
+        frame = next(reader, None)
+        if frame is None:
+            break
+        decode.append((time.perf_counter() - began) * 1e3)
+        source.append(frame)
+    order = source + source[-2:0:-1]
+    width, height = size
+    period = round(1e9 / (recording.fps or 30.0))
+    frames = []
+    for i in range(count):
+        image = order[i % len(order)].image
+        if image.shape[1] != width or image.shape[0] != height:
+            image = cv2.resize(image, size, interpolation=cv2.INTER_AREA)
+        frames.append(Frame(i, i * period, image))
+    return frames, recording.camera.with_size(width, height), decode
+
+
+def median(values: list[float]) -> float:
+    return statistics.median(values[WARM_UP:] or values)
+
+
+def p95(values: list[float]) -> float:
+    kept = values[WARM_UP:] or values
+    return float(np.percentile(kept, 95))
+
+
+class NaiveLogger:
+    """The baseline logger: one ``rr.log`` per item (box, point, scalar), images raw."""
+
+    def __init__(self, rec: rr.RecordingStream) -> None:
+        self.rec = rec
+
+    def log(self, path: str, value: Any) -> None:
+        if dataclasses.is_dataclass(value) and not isinstance(value, type):
+            for field in dataclasses.fields(value):
+                self.log(f"{path}/{field.name}", getattr(value, field.name))
+        elif isinstance(value, np.ndarray):
+            if value.ndim >= 2 and value.shape[0] > 16 and value.shape[1] > 16:  # an image or mask
+                image = value.astype(np.uint8) * 255 if value.dtype == bool else value
+                if image.dtype != np.uint8:
+                    image = np.clip(image, 0, 255).astype(np.uint8)
+                self.rec.log(path, rr.Image(image))
+            elif value.ndim == 2 and value.shape[1] == 4:
+                for i, box in enumerate(value):
+                    self.rec.log(f"{path}/{i}", rr.Boxes2D(array=[box], array_format=rr.Box2DFormat.XYXY))
+            elif value.ndim == 2 and value.shape[1] == 2:
+                for i, point in enumerate(value):
+                    self.rec.log(f"{path}/{i}", rr.Points2D([point]))
+            elif value.ndim == 1 and value.size <= 64 and np.issubdtype(value.dtype, np.number):
+                for i, number in enumerate(value):
+                    self.rec.log(f"{path}/{i}", rr.Scalars(float(number)))
+        elif isinstance(value, (list, tuple)):
+            if len(value) == 4 and all(isinstance(v, (int, float)) for v in value):
+                self.rec.log(path, rr.Boxes2D(array=[value], array_format=rr.Box2DFormat.XYXY))
+            else:
+                for i, item in enumerate(value[:64]):
+                    self.log(f"{path}/{i}", item)
+        elif isinstance(value, dict):
+            for key, item in list(value.items())[:64]:
+                self.log(f"{path}/{key}", item)
+        elif isinstance(value, (bool, int, float, np.floating, np.integer)) and np.isfinite(float(value)):
+            self.rec.log(path, rr.Scalars(float(value)))
+
+
+def time_variant(name: str, frames: list[Frame], camera: Any) -> dict[str, Any]:
+    pipeline = Pipeline(load_variant(name), camera)
+    rec = rr.RecordingStream("adas_replay_bench_perf")
+    memory = rec.memory_recording()
+    logger = ResultLogger(rec, ImageStreams(rec))
+    naive_rec = rr.RecordingStream("adas_replay_bench_naive")
+    naive_memory = naive_rec.memory_recording()
+    naive = NaiveLogger(naive_rec)
+    stage_ms: dict[str, list[float]] = defaultdict(list)
+    log_ms: dict[str, list[float]] = defaultdict(list)
+    camera_ms: list[float] = []
+    naive_ms: list[float] = []
+    results_seen: list[dict[str, Any]] = []
+    process = psutil.Process()
+    start_rss = peak_rss = process.memory_info().rss
+    from replay.stacks.base import FrameContext
+
+    for frame in frames:
+        ctx = FrameContext(frame, camera)
+        for stage, run in pipeline.stages:
+            began = time.perf_counter()
+            ctx.results[stage] = run(ctx)
+            stage_ms[stage].append((time.perf_counter() - began) * 1e3)
+        set_frame_time(rec, frame)
+        began = time.perf_counter()
+        rec.log("/camera", rr.EncodedImage(contents=encode_jpeg(frame.image), media_type="image/jpeg"))
+        camera_ms.append((time.perf_counter() - began) * 1e3)
+        for stage, result in ctx.results.items():
+            began = time.perf_counter()
+            logger.log(f"/{name}/{stage}", result)
+            log_ms[stage].append((time.perf_counter() - began) * 1e3)
+        set_frame_time(naive_rec, frame)
+        began = time.perf_counter()
+        naive_rec.log("/camera", rr.Image(frame.image, color_model="BGR"))
+        for stage, result in ctx.results.items():
+            naive.log(f"/{name}/{stage}", result)
+        naive_ms.append((time.perf_counter() - began) * 1e3)
+        results_seen.append(ctx.results)
+        if frame.index % 10 == 0:
+            memory.drain_as_bytes()
+            naive_memory.drain_as_bytes()
+        peak_rss = max(peak_rss, process.memory_info().rss)
+        if len(results_seen) > 2:
+            results_seen.pop(0)
+    memory.drain_as_bytes()
+    naive_memory.drain_as_bytes()
+    return {
+        "stage_ms": stage_ms,
+        "log_ms": log_ms,
+        "camera_ms": camera_ms,
+        "naive_ms": naive_ms,
+        "peak_rss_mb": (peak_rss - start_rss) / 2**20,
+        "pipeline": pipeline,
+    }
+
+
+def vidstab_ms(frames: list[Frame]) -> float | None:
+    try:
+        from vidstab import VidStab
+    except ImportError:
+        return None
+    stabilizer = VidStab(kp_method="GFTT")
+    times = []
+    for frame in frames:
+        began = time.perf_counter()
+        stabilizer.stabilize_frame(input_frame=frame.image, smoothing_window=5, border_type="black")
+        times.append((time.perf_counter() - began) * 1e3)
+    return median(times)
+
+
+def sort_ms(frames: list[Frame], camera: Any) -> float:
+    """SORT on the detections of bsd_baseline's detector (run first, outside the time)."""
+    pipeline = Pipeline(load_variant("bsd_baseline"), camera)
+    detector = dict(pipeline.stages)["detector"]
+    from replay.stacks.base import FrameContext
+
+    detections = [detector(FrameContext(frame, camera)).boxes for frame in frames]
+    tracker = SortTracker()
+    times = []
+    for boxes in detections:
+        began = time.perf_counter()
+        tracker.update(np.asarray(boxes, np.float64).reshape(-1, 4))
+        times.append((time.perf_counter() - began) * 1e3)
+    return median(times)
+
+
+def opencv_haar_ms(frames: list[Frame]) -> float:
+    classifier = cv2.CascadeClassifier(
+        str(Path(cv2.data.haarcascades) / "haarcascade_frontalface_default.xml")
+    )
+    times = []
+    for frame in frames:
+        began = time.perf_counter()
+        gray = cv2.cvtColor(frame.image, cv2.COLOR_BGR2GRAY)
+        classifier.detectMultiScale(gray, scaleFactor=1.1, minNeighbors=3, minSize=(20, 20))
+        times.append((time.perf_counter() - began) * 1e3)
+    return median(times)
+
+
+def verdict(ok: bool) -> str:
+    return "met" if ok else "NOT met"
+
+
+def report(stack: str, size: str, decode: float, timings: dict[str, dict[str, Any]], baselines: dict) -> None:
+    names = list(timings)
+    label, _ = STACKS[stack]
+    print(f"\n{label} ({stack}) at {size}: ms per frame, median (p95); baseline: {names[0]}")
+    print(f"  {'step':<30}" + "".join(f"{n:>22}" for n in names))
+    stages = list(dict.fromkeys(s for n in names for s in timings[n]["stage_ms"]))
+    for stage in stages:
+        cells = []
+        for n in names:
+            values = timings[n]["stage_ms"].get(stage)
+            cells.append(f"{median(values):9.2f} ({p95(values):7.2f})" if values else f"{'-':>22}")
+        print(f"  {stage:<30}" + "".join(f"{c:>22}" for c in cells))
+    rows: dict[str, list[float]] = defaultdict(list)
+    for n in names:
+        t = timings[n]
+        stages_total = sum(median(v) for v in t["stage_ms"].values())
+        logging_total = sum(median(v) for v in t["log_ms"].values())
+        camera = median(t["camera_ms"])
+        rows["stages total"].append(stages_total)
+        rows["logging its results"].append(logging_total)
+        rows["logging the camera (JPEG)"].append(camera)
+        rows["naive logger, same results"].append(median(t["naive_ms"]))
+        rows["fps, stages + decode"].append(1e3 / (stages_total + decode))
+        rows["fps, with logging"].append(1e3 / (stages_total + decode + logging_total + camera))
+        rows["peak RSS above start (MB)"].append(t["peak_rss_mb"])
+    for row, values in rows.items():
+        print(f"  {row:<30}" + "".join(f"{v:>22.2f}" for v in values))
+    print(f"  {'decode alone (baseline)':<30}{decode:>22.2f}   ({1e3 / decode:.0f} fps)")
+    for row, value in baselines.items():
+        if value is not None:
+            print(f"  {row:<30}{value:>22.2f}")
+    target = TARGETS.get((stack, size))
+    if target is None:
+        return
+    text, stage_limit, log_limit, fps_limit = target
+    for n in names:
+        t = timings[n]
+        stages_total = sum(median(v) for v in t["stage_ms"].values())
+        logging_total = sum(median(v) for v in t["log_ms"].values())
+        fps = 1e3 / (stages_total + decode + logging_total + median(t["camera_ms"]))
+        if stage_limit is not None:
+            ok = stages_total <= stage_limit and logging_total <= log_limit
+            got = f"stages {stages_total:.1f} ms, logging {logging_total:.1f} ms"
+        else:
+            ok = fps >= fps_limit
+            got = f"{fps:.1f} fps"
+        print(f"  target {text}: {n} {got}: {verdict(ok)}")
+
+
+STARTUP_CHILD = """
+import sys, time
+from pathlib import Path
+from replay.readers import open_recording
+from replay.runner import run_recording
+from replay.variants import load_variant
+asked = float(sys.argv[1])
+def first(count):
+    if count == 1:
+        print(f"{time.time() - asked:.3f}", flush=True)
+run_recording(open_recording(sys.argv[2]), [load_variant("original"), load_variant("improved")],
+              Path(sys.argv[3]), stop=1, progress=first)
+"""
+
+
+def end_to_end() -> None:
+    """The main job's shape: ``replay run`` with two variants, reading to the written .rrd."""
+    import subprocess
+    import tempfile
+
+    from replay.runner import run_recording
+
+    recording = open_recording(CLIP)
+    variants = [load_variant("original"), load_variant("improved")]
+    print(f"\nreplay run, original + improved side by side, {CLIP.name} (1280x720), written to disk:")
+    with tempfile.TemporaryDirectory() as tmp:
+        base = None
+        for parallel in (False, True):
+            summary = run_recording(recording, variants, Path(tmp) / f"{parallel}.rrd", parallel=parallel)
+            ms = summary.seconds / summary.frames * 1e3
+            base = base or ms
+            how = "variants on threads, decoding ahead" if parallel else "one thread, in turn (baseline)"
+            print(f"  {how:<40}{ms:9.1f} ms{summary.fps:8.1f} fps{base / ms:7.2f}x")
+        print(f"  target >= 45 fps: {verdict(summary.fps >= 45.0)}")
+        began = time.time()
+        child = subprocess.run(
+            [sys.executable, "-c", STARTUP_CHILD, str(began), str(CLIP), str(Path(tmp) / "startup.rrd")],
+            capture_output=True,
+            text=True,
+            cwd=ROOT,
+            check=True,
+        )
+        startup = float(child.stdout.strip().splitlines()[-1])
+        print(
+            f"  startup to the first frame done (a new process, imports included): {startup:.2f} s;"
+            f" target <= 1.5 s: {verdict(startup <= 1.5)}"
+        )
+
+
+def main() -> int:
+    parser = argparse.ArgumentParser(
+        description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter
+    )
+    parser.add_argument("--frames", type=int, default=76)
+    parser.add_argument("--sizes", nargs="+", default=["1280x720", "640x480"])
+    parser.add_argument("--stacks", nargs="+", default=list(STACKS), choices=list(STACKS))
+    parser.add_argument("--no-end-to-end", action="store_true", help="skip the replay run part")
+    args = parser.parse_args()
+    print(f"{CLIP.name}, {args.frames} frames (forward then backward), {psutil.cpu_count()} cores")
+    for size_text in args.sizes:
+        width, height = (int(v) for v in size_text.split("x"))
+        frames, camera, decode_times = frames_at((width, height), args.frames)
+        decode = median(decode_times)
+        for stack in args.stacks:
+            timings = {name: time_variant(name, frames, camera) for name in STACKS[stack][1]}
+            baselines: dict[str, float | None] = {}
+            if stack == "looming":
+                baselines["vidstab (stabilisation)"] = vidstab_ms(frames)
+            elif stack == "blindspot":
+                baselines["SORT tracker (tracking)"] = sort_ms(frames, camera)
+            else:
+                baselines["OpenCV Haar cascade (cascade)"] = opencv_haar_ms(frames)
+            report(stack, size_text, decode, timings, baselines)
+    if not args.no_end_to_end:
+        end_to_end()
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())
