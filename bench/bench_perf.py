@@ -46,7 +46,13 @@ from sort_baseline import SortTracker  # noqa: E402
 from replay.frames import Frame  # noqa: E402
 from replay.pipeline import Pipeline  # noqa: E402
 from replay.readers import open_recording  # noqa: E402
-from replay.rerun_log import ImageStreams, ResultLogger, encode_jpeg, set_frame_time  # noqa: E402
+from replay.rerun_log import (  # noqa: E402
+    ImageStreams,
+    ResultLogger,
+    ScalarColumns,
+    encode_jpeg,
+    set_frame_time,
+)
 from replay.variants import load_variant  # noqa: E402
 
 CLIP = ROOT / "recordings" / "udacity_vehdet_test_video.mcap"
@@ -140,7 +146,8 @@ def time_variant(name: str, frames: list[Frame], camera: Any) -> dict[str, Any]:
     pipeline = Pipeline(load_variant(name), camera)
     rec = rr.RecordingStream("adas_replay_bench_perf")
     memory = rec.memory_recording()
-    logger = ResultLogger(rec, ImageStreams(rec))
+    scalars = ScalarColumns(rec)  # as replay run logs into a file: scalars as columns per flush
+    logger = ResultLogger(scalars, ImageStreams(rec))  # type: ignore[arg-type]
     naive_rec = rr.RecordingStream("adas_replay_bench_naive")
     naive_memory = naive_rec.memory_recording()
     naive = NaiveLogger(naive_rec)
@@ -160,6 +167,7 @@ def time_variant(name: str, frames: list[Frame], camera: Any) -> dict[str, Any]:
             ctx.results[stage] = run(ctx)
             stage_ms[stage].append((time.perf_counter() - began) * 1e3)
         set_frame_time(rec, frame)
+        scalars.set_frame(frame)
         began = time.perf_counter()
         rec.log("/camera", rr.EncodedImage(contents=encode_jpeg(frame.image), media_type="image/jpeg"))
         camera_ms.append((time.perf_counter() - began) * 1e3)
@@ -175,6 +183,9 @@ def time_variant(name: str, frames: list[Frame], camera: Any) -> dict[str, Any]:
         naive_ms.append((time.perf_counter() - began) * 1e3)
         results_seen.append(ctx.results)
         if frame.index % 10 == 0:
+            began = time.perf_counter()
+            scalars.flush()  # its cost shared out over the frames since the last flush
+            log_ms["(scalar columns, per frame)"].append((time.perf_counter() - began) * 1e3 / 10)
             memory.drain_as_bytes()
             naive_memory.drain_as_bytes()
         peak_rss = max(peak_rss, process.memory_info().rss)

@@ -32,6 +32,61 @@ def set_frame_time(rec: rr.RecordingStream, frame: Frame) -> None:
     rec.set_time("time", timestamp=np.datetime64(frame.timestamp_ns, "ns"))
 
 
+class ScalarColumns:
+    """A recording stream whose single-value scalars wait here and go out as one column per
+    entity (``send_columns``) at each ``flush``; everything else passes straight through.
+
+    A stack logs ~25 scalars per variant and frame; one ``rr.log`` each costs ~90 us (building
+    the archetype, then the call), and each row then waits in rerun's batcher at ~1.5 KB until
+    its chunk is cut (bench/bench_soak.py). Here a value costs a list append. The runner
+    flushes on its chunk cadence and before it reads its own file back; a live viewer gets
+    the plain stream, so its plots do not lag.
+    """
+
+    def __init__(self, rec: rr.RecordingStream) -> None:
+        self.rec = rec
+        self._frame: int | None = None
+        self._time_ns: int | None = None
+        self._pending: dict[str, tuple[list[int], list[int], list[float]]] = {}
+
+    def set_frame(self, frame: Frame) -> None:
+        self._frame, self._time_ns = frame.index, frame.timestamp_ns
+
+    def add(self, path: str, value: float) -> None:
+        if self._frame is None or self._time_ns is None:
+            raise RuntimeError("ScalarColumns.add before set_frame")
+        frames, times, values = self._pending.setdefault(path, ([], [], []))
+        frames.append(self._frame)
+        times.append(self._time_ns)
+        values.append(float(value))
+
+    def flush(self) -> None:
+        for path, (frames, times, values) in self._pending.items():
+            self.rec.send_columns(
+                path,
+                indexes=[
+                    rr.TimeColumn("frame", sequence=np.asarray(frames, np.int64)),
+                    rr.TimeColumn("time", timestamp=np.asarray(times, np.int64).astype("datetime64[ns]")),
+                ],
+                columns=rr.Scalars.columns(scalars=np.asarray(values, np.float64)),
+            )
+        self._pending.clear()
+
+    def log(self, *args: Any, **kwargs: Any) -> None:
+        self.rec.log(*args, **kwargs)
+
+    def __getattr__(self, name: str) -> Any:  # send_property, send_blueprint, ...
+        return getattr(self.rec, name)
+
+
+def log_scalar(rec: rr.RecordingStream | ScalarColumns, path: str, value: float) -> None:
+    """One scalar at the current frame: held for its column by a ``ScalarColumns``, else logged."""
+    if isinstance(rec, ScalarColumns):
+        rec.add(path, value)
+    else:
+        rec.log(path, rr.Scalars(value))
+
+
 def encode_jpeg(image: np.ndarray, quality: int = JPEG_QUALITY) -> bytes:
     ok, buf = cv2.imencode(".jpg", image, [cv2.IMWRITE_JPEG_QUALITY, quality])
     if not ok:
@@ -170,9 +225,9 @@ class GroundTruthLogger:
         seen = set()
         for o in truth.objects:
             seen.add(o.track_id)
-            rec.log(f"/ground_truth/distance/{o.track_id}", rr.Scalars(o.distance_m))
+            log_scalar(rec, f"/ground_truth/distance/{o.track_id}", o.distance_m)
             if o.ttc_s is not None:
-                rec.log(f"/ground_truth/ttc/{o.track_id}", rr.Scalars(o.ttc_s))
+                log_scalar(rec, f"/ground_truth/ttc/{o.track_id}", o.ttc_s)
         for gone in self._tracks - seen:
             rec.log(f"/ground_truth/distance/{gone}", rr.Clear(recursive=False))
         self._tracks = seen
@@ -189,16 +244,12 @@ class GroundTruthLogger:
                 rr.Points2D([truth.vanishing_point], colors=GT_COLOUR, radii=4.0),
             )
         if truth.pitch_rad is not None:
-            rec.log("/ground_truth/pitch_deg", rr.Scalars(float(np.degrees(truth.pitch_rad))))
-        rec.log("/ground_truth/shake_offset/x", rr.Scalars(truth.shake_offset[0]))
-        rec.log("/ground_truth/shake_offset/y", rr.Scalars(truth.shake_offset[1]))
+            log_scalar(rec, "/ground_truth/pitch_deg", float(np.degrees(truth.pitch_rad)))
+        log_scalar(rec, "/ground_truth/shake_offset/x", truth.shake_offset[0])
+        log_scalar(rec, "/ground_truth/shake_offset/y", truth.shake_offset[1])
         if self._previous_shake is not None:
-            rec.log(
-                "/ground_truth/shake_motion/dx", rr.Scalars(truth.shake_offset[0] - self._previous_shake[0])
-            )
-            rec.log(
-                "/ground_truth/shake_motion/dy", rr.Scalars(truth.shake_offset[1] - self._previous_shake[1])
-            )
+            log_scalar(rec, "/ground_truth/shake_motion/dx", truth.shake_offset[0] - self._previous_shake[0])
+            log_scalar(rec, "/ground_truth/shake_motion/dy", truth.shake_offset[1] - self._previous_shake[1])
         self._previous_shake = truth.shake_offset
         if truth.weather != self._logged_weather:
             rec.log(

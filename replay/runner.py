@@ -30,6 +30,7 @@ from replay.rerun_log import (
     GroundTruthLogger,
     ImageStreams,
     ResultLogger,
+    ScalarColumns,
     log_ground_truth_styles,
     set_frame_time,
 )
@@ -363,7 +364,10 @@ def _run(
         pipeline.stack.log_static(rec, pipeline.variant.name, pipeline.stage_names)
     truth_logger = GroundTruthLogger()
     images = ImageStreams(rec, video=video, fps=recording.fps or 30.0)
-    result_logger = ResultLogger(rec, images)
+    # Into a file, the scalars go out as columns at each flush; a live viewer gets them at once.
+    scalars = ScalarColumns(rec) if live is None else None
+    target = scalars if scalars is not None else rec
+    result_logger = ResultLogger(target, images)  # type: ignore[arg-type]
     count = 0
     interrupted = False
     began = time.perf_counter()
@@ -380,6 +384,8 @@ def _run(
                 interrupted = True
                 break
             set_frame_time(rec, frame)
+            if scalars is not None:
+                scalars.set_frame(frame)
             images.log("/camera", frame.image, frame.jpeg, frame.video)
             if count == 0 and "width" not in manifest.extra:
                 manifest.extra.update(width=frame.image.shape[1], height=frame.image.shape[0])
@@ -388,7 +394,7 @@ def _run(
                 if count == 0:
                     truth = {"collision_frame": frame.ground_truth.collision_frame}
                     rec.send_property(TRUTH_PROPERTY, rr.AnyValues(json=json.dumps(truth)))
-                truth_logger.log(rec, frame.ground_truth)
+                truth_logger.log(target, frame.ground_truth)  # type: ignore[arg-type]
             if workers is not None:
                 outputs = [workers.submit(p.process, frame) for p in pipelines]
                 per_variant = [future.result() for future in outputs]
@@ -402,6 +408,8 @@ def _run(
                 progress(count)
             now = time.perf_counter()
             if now - flushed >= flush_interval_s(now - began):
+                if scalars is not None:
+                    scalars.flush()
                 rec.flush(timeout_sec=0)  # starts the write, does not wait for it
                 flushed = now
         # A signal during the last frame still stops the command (no serving, no next recording):
@@ -415,6 +423,8 @@ def _run(
         seconds = time.perf_counter() - began
         reason = stop_request.reason if interrupted else None
         images.close()
+        if scalars is not None:
+            scalars.flush()
         _log_manifest(rec, replace(manifest, partial=interrupted, frames_done=count, stop_reason=reason))
         rec.flush()
         score = None

@@ -18,6 +18,7 @@ from replay.rerun_log import (
     encode_jpeg,
     event_state,
     log_result,
+    log_scalar,
     series_style,
     track_class_ids,
     xyxy_boxes,
@@ -114,7 +115,7 @@ def _(result: LaneResult, rec: rr.RecordingStream, prefix: str) -> None:
             show_labels=False,
         ),
     )
-    rec.log(f"{prefix}/boundaries", rr.Scalars(float(sum(b.measured for b in boundaries))))
+    log_scalar(rec, f"{prefix}/boundaries", float(sum(b.measured for b in boundaries)))
 
 
 @log_result.register
@@ -126,12 +127,12 @@ def _(result: VanishingPoint, rec: rr.RecordingStream, prefix: str) -> None:
         )
         tangents = [np.asarray(t, np.float32) for t in result.tangents.values()]
         rec.log(f"{prefix}/tangents", rr.LineStrips2D(tangents, colors=VP_COLOUR, radii=0.5))
-        rec.log(f"{prefix}/S_d", rr.Scalars(result.S_d))
+        log_scalar(rec, f"{prefix}/S_d", result.S_d)
     else:
         rec.log(f"{prefix}/point", rr.Clear(recursive=False))
         rec.log(f"{prefix}/tangents", rr.Clear(recursive=False))
-    rec.log(f"{prefix}/pitch_deg", rr.Scalars(math.degrees(result.pitch_rad)))
-    rec.log(f"{prefix}/theta_n_deg", rr.Scalars(math.degrees(result.theta_n)))
+    log_scalar(rec, f"{prefix}/pitch_deg", math.degrees(result.pitch_rad))
+    log_scalar(rec, f"{prefix}/theta_n_deg", math.degrees(result.theta_n))
 
 
 @log_result.register
@@ -156,7 +157,7 @@ def _(result: Detections, rec: rr.RecordingStream, prefix: str) -> None:
                 array=[result.roi], array_format=rr.Box2DFormat.XYXY, colors=ROI_COLOUR, labels=["ROI"]
             ),
         )
-    rec.log(f"{prefix}/count", rr.Scalars(float(len(result.scores))))
+    log_scalar(rec, f"{prefix}/count", float(len(result.scores)))
 
 
 @log_result.register
@@ -171,7 +172,7 @@ def _(result: BoxTrackingResult, rec: rr.RecordingStream, prefix: str) -> None:
             show_labels=False,
         ),
     )
-    rec.log(f"{prefix}/count", rr.Scalars(float(len(tracks))))
+    log_scalar(rec, f"{prefix}/count", float(len(tracks)))
 
 
 def _risk_label(o) -> str:  # type: ignore[no-untyped-def]
@@ -197,16 +198,16 @@ def _(result: CollisionRisk, rec: rr.RecordingStream, prefix: str) -> None:
             radii=[2.5 if o.level else 1.0 for o in objects],
         ),
     )
-    rec.log(f"{prefix}/level", rr.Scalars(float(result.level)))
+    log_scalar(rec, f"{prefix}/level", float(result.level))
     nearest = result.nearest
     if nearest is not None and nearest.distance_m is not None:
-        rec.log(f"{prefix}/distance", rr.Scalars(nearest.distance_m))
+        log_scalar(rec, f"{prefix}/distance", nearest.distance_m)
         if nearest.v_rel_mps is not None:
-            rec.log(f"{prefix}/v_rel", rr.Scalars(nearest.v_rel_mps))
+            log_scalar(rec, f"{prefix}/v_rel", nearest.v_rel_mps)
         if nearest.ttc_s is not None and nearest.ttc_s < 20:
-            rec.log(f"{prefix}/ttc", rr.Scalars(nearest.ttc_s))
+            log_scalar(rec, f"{prefix}/ttc", nearest.ttc_s)
     if result.true_level is not None:
-        rec.log(f"{prefix}/true_level", rr.Scalars(float(result.true_level)))
+        log_scalar(rec, f"{prefix}/true_level", float(result.true_level))
     rec.log(f"{prefix}/state", rr.TextDocument(LEVEL_NAMES[result.level]))
 
 

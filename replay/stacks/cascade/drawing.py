@@ -13,7 +13,7 @@ from __future__ import annotations
 import numpy as np
 import rerun as rr
 
-from replay.rerun_log import event_state, log_result, series_style, xyxy_boxes
+from replay.rerun_log import event_state, log_result, log_scalar, series_style, xyxy_boxes
 from replay.stacks.cascade.wiring import FrameMetrics
 from stages.cascade.detect import CascadeDetections
 from stages.cascade.distance import DistanceResult
@@ -66,7 +66,7 @@ def _(result: CascadeDetections, rec: rr.RecordingStream, prefix: str) -> None:
             show_labels=False,
         ),
     )
-    rec.log(f"{prefix}/count", rr.Scalars(float(len(result.boxes))))
+    log_scalar(rec, f"{prefix}/count", float(len(result.boxes)))
 
 
 @log_result.register
@@ -93,8 +93,8 @@ def _(result: TrackingResult, rec: rr.RecordingStream, prefix: str) -> None:
         )
     else:
         rec.log(f"{prefix}/flow", rr.Clear(recursive=False))
-    rec.log(f"{prefix}/detected", rr.Scalars(float(result.n_detected)))
-    rec.log(f"{prefix}/tracked", rr.Scalars(float(result.n_tracked)))
+    log_scalar(rec, f"{prefix}/detected", float(result.n_detected))
+    log_scalar(rec, f"{prefix}/tracked", float(result.n_tracked))
 
 
 @log_result.register
@@ -115,9 +115,9 @@ def _(result: DistanceResult, rec: rr.RecordingStream, prefix: str) -> None:
     )
     if v:
         nearest = min(v, key=lambda x: x.Z)
-        rec.log(f"{prefix}/Z", rr.Scalars(nearest.Z))
-        rec.log(f"{prefix}/Z1", rr.Scalars(nearest.Z1))
-        rec.log(f"{prefix}/Z2", rr.Scalars(nearest.Z2))
+        log_scalar(rec, f"{prefix}/Z", nearest.Z)
+        log_scalar(rec, f"{prefix}/Z1", nearest.Z1)
+        log_scalar(rec, f"{prefix}/Z2", nearest.Z2)
 
 
 @log_result.register
@@ -125,13 +125,13 @@ def _(result: FrameMetrics, rec: rr.RecordingStream, prefix: str) -> None:
     if result.counts is None:
         return
     c = result.counts
-    rec.log(f"{prefix}/true", rr.Scalars(float(c.true)))
-    rec.log(f"{prefix}/false", rr.Scalars(float(c.false)))
-    rec.log(f"{prefix}/missed", rr.Scalars(float(c.missed)))
+    log_scalar(rec, f"{prefix}/true", float(c.true))
+    log_scalar(rec, f"{prefix}/false", float(c.false))
+    log_scalar(rec, f"{prefix}/missed", float(c.missed))
     for name in ("TDR", "FPR", "AFF"):
         value = result.running.get(name)
         if value is not None and np.isfinite(value):
-            rec.log(f"{prefix}/{name}", rr.Scalars(float(value)))
+            log_scalar(rec, f"{prefix}/{name}", float(value))
     rec.log(
         f"{prefix}/false_boxes",
         xyxy_boxes(

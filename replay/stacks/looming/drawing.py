@@ -14,6 +14,7 @@ from replay.rerun_log import (
     event_state,
     frame_images,
     log_result,
+    log_scalar,
     series_style,
     track_class_ids,
     xyxy_boxes,
@@ -36,6 +37,10 @@ WARNING_NAMES = {0: "safe", 1: "caution", 2: "WARNING"}
 TTC_SHOWN_S = 10.0  # the TTC series is clipped here: a target barely growing has a TTC of minutes
 # LGMD layers are logged at most this wide: enough to see the layer, cheap in the .rrd.
 LAYER_WIDTH = 320
+# Foreground masks wider than this are logged shrunk by a whole factor (any set pixel keeps its
+# cell set) under a scale transform that lays them over the camera pixel for pixel: at 1280x720
+# the PNG costs 1.05 ms instead of 3.1 ms (bench/bench_perf.py), and a cell is 2 px.
+MASK_MAX_WIDTH = 640
 # Each layer's fixed colour scale (grey levels -> the colormap's ends), the same on every frame so
 # that frames and variants compare. Chosen from the layers' values on the bundled drives (synth_*
 # and udacity_solidWhiteRight, both seed-000 variants, every 4th frame): in a typical frame the
@@ -126,9 +131,9 @@ def _(result: GlobalMotion, rec: rr.RecordingStream, prefix: str) -> None:
             radii=2.0,
         ),
     )
-    rec.log(f"{prefix}/vector/dx", rr.Scalars(result.vector[0]))
-    rec.log(f"{prefix}/vector/dy", rr.Scalars(result.vector[1]))
-    rec.log(f"{prefix}/inlier_cells", rr.Scalars(float(result.inliers.sum())))
+    log_scalar(rec, f"{prefix}/vector/dx", result.vector[0])
+    log_scalar(rec, f"{prefix}/vector/dy", result.vector[1])
+    log_scalar(rec, f"{prefix}/inlier_cells", float(result.inliers.sum()))
 
 
 @frame_images.register
@@ -143,12 +148,28 @@ def _(result: Stabilized, rec: rr.RecordingStream, prefix: str) -> None:
         ("cumulative_offset", result.cumulative_offset),
         ("intended_motion", result.intended_motion),
     ):
-        rec.log(f"{prefix}/{name}/dx", rr.Scalars(value[0]))
-        rec.log(f"{prefix}/{name}/dy", rr.Scalars(value[1]))
+        log_scalar(rec, f"{prefix}/{name}/dx", value[0])
+        log_scalar(rec, f"{prefix}/{name}/dy", value[1])
     if result.psnr_to_previous is not None and np.isfinite(result.psnr_to_previous):
-        rec.log(f"{prefix}/psnr", rr.Scalars(result.psnr_to_previous))
+        log_scalar(rec, f"{prefix}/psnr", result.psnr_to_previous)
     if result.reset:
         rec.log(f"{prefix}/events", rr.TextLog("M reached T1: offset reset", level=rr.TextLogLevel.WARN))
+
+
+def shrink_mask(mask: np.ndarray) -> tuple[np.ndarray, tuple[float, float]]:
+    """A bool mask as uint8 0/255 at most ``MASK_MAX_WIDTH`` wide (a whole factor k: a cell is set
+    where any of its k x k pixels is), and the scale from its pixels to the frame's."""
+    height, width = mask.shape
+    factor = -(-width // MASK_MAX_WIDTH)  # ceil
+    image = mask.view(np.uint8) if mask.dtype == bool else (mask > 0).view(np.uint8)
+    if factor == 1:
+        return image * np.uint8(255), (1.0, 1.0)
+    small_w, small_h = -(-width // factor), -(-height // factor)
+    padded = np.zeros((small_h * factor, small_w * factor), np.uint8)
+    padded[:height, :width] = image
+    # Max over each k x k cell: a dilation by the cell, then every k-th pixel.
+    cells = cv2.dilate(padded, np.ones((factor, factor), np.uint8), anchor=(0, 0))[::factor, ::factor]
+    return np.ascontiguousarray(cells) * np.uint8(255), (float(factor), float(factor))
 
 
 def _layer_png(layer: np.ndarray) -> bytes:
@@ -171,16 +192,22 @@ def _layer_png(layer: np.ndarray) -> bytes:
 @log_result.register
 def _(result: Weather, rec: rr.RecordingStream, prefix: str) -> None:
     for label, score in zip(WEATHER_LABELS, result.scores, strict=True):
-        rec.log(f"{prefix}/score/{label}", rr.Scalars(score))
+        log_scalar(rec, f"{prefix}/score/{label}", score)
     rec.log(f"{prefix}/label", rr.TextDocument(result.label))
     for name, value in vars(result.features).items():
-        rec.log(f"{prefix}/features/{name}", rr.Scalars(value))
+        log_scalar(rec, f"{prefix}/features/{name}", value)
 
 
 @log_result.register
 def _(result: Foreground, rec: rr.RecordingStream, prefix: str) -> None:
-    ok, png = cv2.imencode(".png", result.mask.astype(np.uint8) * 255)
-    rec.log(f"{prefix}/mask", rr.EncodedImage(contents=png.tobytes(), media_type="image/png"))
+    mask, (scale_x, scale_y) = shrink_mask(result.mask)
+    ok, png = cv2.imencode(".png", mask)
+    rec.log(f"{prefix}/mask", rr.Transform3D(scale=[scale_x, scale_y, 1.0]))
+    # Half transparent, over the frame it was found in (images draw at -10 by default).
+    rec.log(
+        f"{prefix}/mask",
+        rr.EncodedImage(contents=png.tobytes(), media_type="image/png", opacity=0.5, draw_order=-5.0),
+    )
     rec.log(
         f"{prefix}/boxes",
         xyxy_boxes(
@@ -190,7 +217,7 @@ def _(result: Foreground, rec: rr.RecordingStream, prefix: str) -> None:
         ),
     )
     if result.road_speed_mps is not None:
-        rec.log(f"{prefix}/road_speed", rr.Scalars(result.road_speed_mps))
+        log_scalar(rec, f"{prefix}/road_speed", result.road_speed_mps)
 
 
 @log_result.register
@@ -225,7 +252,7 @@ def _(result: TrackingResult, rec: rr.RecordingStream, prefix: str) -> None:
         f"{prefix}/curves",
         rr.LineStrips2D(curves, class_ids=track_class_ids(t.track_id for t in tracks if len(t.history) >= 2)),
     )
-    rec.log(f"{prefix}/count", rr.Scalars(float(len(tracks))))
+    log_scalar(rec, f"{prefix}/count", float(len(tracks)))
 
 
 @log_result.register
@@ -247,21 +274,21 @@ def _(result: LGMDResult, rec: rr.RecordingStream, prefix: str) -> None:
                 depth_range=depth_range,
             ),
         )
-    rec.log(f"{prefix}/membrane_potential", rr.Scalars(result.membrane_potential))
-    rec.log(f"{prefix}/threshold", rr.Scalars(result.threshold))
-    rec.log(f"{prefix}/ffi", rr.Scalars(result.ffi))
-    rec.log(f"{prefix}/spike", rr.Scalars(float(result.spike)))
+    log_scalar(rec, f"{prefix}/membrane_potential", result.membrane_potential)
+    log_scalar(rec, f"{prefix}/threshold", result.threshold)
+    log_scalar(rec, f"{prefix}/ffi", result.ffi)
+    log_scalar(rec, f"{prefix}/spike", float(result.spike))
 
 
 @log_result.register
 def _(result: CollisionWarning, rec: rr.RecordingStream, prefix: str) -> None:
-    rec.log(f"{prefix}/level", rr.Scalars(float(result.level)))
-    rec.log(f"{prefix}/sigma_A", rr.Scalars(result.sigma_A))
+    log_scalar(rec, f"{prefix}/level", float(result.level))
+    log_scalar(rec, f"{prefix}/sigma_A", result.sigma_A)
     if result.ttc_s is not None:
-        rec.log(f"{prefix}/ttc", rr.Scalars(min(result.ttc_s, TTC_SHOWN_S)))
+        log_scalar(rec, f"{prefix}/ttc", min(result.ttc_s, TTC_SHOWN_S))
     # One series, not one per track id: real drives make hundreds of short-lived tracks.
     strongest = max((t.behaviour for t in result.targets), default=0.5)
-    rec.log(f"{prefix}/max_behaviour", rr.Scalars(strongest))
+    log_scalar(rec, f"{prefix}/max_behaviour", strongest)
     dangerous = [t for t in result.targets if t.reason]
     rec.log(
         f"{prefix}/boxes",

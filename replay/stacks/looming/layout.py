@@ -18,17 +18,19 @@ CAMERA_OVERLAYS: dict[str, list[str]] = {
 }
 # Drawn over the stabilised frame, whose coordinates they are in.
 STABILIZED_OVERLAYS: dict[str, list[str]] = {
+    "foreground": ["mask"],
     "regions": ["boxes"],
     "tracking": ["boxes", "curves"],
     "collision_warning": ["boxes"],
 }
 # Hidden by default: the per-cell motion (a dozen boxes and arrows under the global vector), the
 # true lanes and vanishing point (this stack estimates neither), and the merged regions, tracked
-# boxes and track curves (on a textured road a dozen of each, covering the road): by default the
-# stabilised frame shows the targets the warning judged, yellow while counting up, red warning.
+# boxes and track curves (on a textured road a dozen of each, covering the road), and the
+# foreground mask: by default the stabilised frame shows the targets the warning judged, yellow
+# while counting up, red warning.
 HIDDEN_CAMERA = {"global_motion": ["cells", "cell_vectors"]}
 HIDDEN_TRUTH = ["/ground_truth/lanes", "/ground_truth/vanishing_point"]
-HIDDEN_STABILIZED = {"regions": ["boxes"], "tracking": ["boxes", "curves"]}
+HIDDEN_STABILIZED = {"foreground": ["mask"], "regions": ["boxes"], "tracking": ["boxes", "curves"]}
 LGMD_LAYERS = ["photoreceptor", "excitation", "inhibition", "summation"]
 # Time-series views, in display order: (stage, title, outputs under /<variant>/<stage>/). The
 # first KEY_SERIES get room in the blueprint: the warning level and the signal it comes from.
