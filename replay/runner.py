@@ -42,9 +42,10 @@ SUMMARY_ENTITY = "/markers/summary"
 # Chunks are cut by our own flushes (below) and by size, never by the batcher's clock. Every chunk
 # costs the .rrd writer a footer entry (~1.1 KB, measured) held in memory until the end, and a run
 # has ~150 entities: a flush every 2 s grew RSS by 48 MB per 10,000 frames on the 30-minute soak.
-# What waits for a flush costs memory too (the scalars of ~150 entities, ~1 MB/s): flushes every
-# 60 s held ~60 MB more. The size limit applies per entity (measured): it splits only the big
-# image streams, so it bounds what they hold without multiplying the small chunks.
+# What waits for a flush costs memory too: a row in the batcher ~2.7 KB (measured), which is why
+# the scalars wait as columns (ScalarColumns) instead. The size limit applies per entity
+# (measured): it splits only the big image streams, bounding what they hold without multiplying
+# the small chunks.
 BATCHER = rr.ChunkBatcherConfig(flush_tick=3600.0, flush_num_bytes=8 * 2**20, flush_num_rows=2**40)
 
 
@@ -52,9 +53,9 @@ def flush_interval_s(elapsed_s: float) -> float:
     """Seconds until the next flush: 2 s at first, then 5 % of the run so far, at most 20 s.
 
     Short runs reach the file within 2 s as before; a long one flushes every 20 s from its 7th
-    minute on, which keeps both the footer index (~30 MB an hour at ~150 entities) and what
-    waits in memory (~20 MB) small. A kill -9 loses at most that interval's frames; Ctrl-C and
-    SIGTERM lose nothing.
+    minute on, so the footer index grows by ~30 MB an hour at ~150 entities instead of ~300 MB,
+    and what waits for a flush stops growing (bench/bench_soak.py: flat once settled). A kill -9
+    loses at most that interval's frames; Ctrl-C and SIGTERM lose nothing.
     """
     return min(max(FLUSH_FIRST_S, FLUSH_FRACTION * elapsed_s), FLUSH_MAX_S)
 
