@@ -37,7 +37,7 @@ class ScalarColumns:
     entity (``send_columns``) at each ``flush``; everything else passes straight through.
 
     A stack logs ~25 scalars per variant and frame; one ``rr.log`` each costs ~90 us (building
-    the archetype, then the call), and each row then waits in rerun's batcher at ~1.5 KB until
+    the archetype, then the call), and each row then waits in rerun's batcher at ~2.7 KB until
     its chunk is cut (bench/bench_soak.py). Here a value costs a list append. The runner
     flushes on its chunk cadence and before it reads its own file back; a live viewer gets
     the plain stream, so its plots do not lag.
