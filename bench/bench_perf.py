@@ -53,6 +53,7 @@ from replay.rerun_log import (  # noqa: E402
     encode_jpeg,
     set_frame_time,
 )
+from replay.stacks.base import FrameContext  # noqa: E402
 from replay.variants import load_variant  # noqa: E402
 
 CLIP = ROOT / "recordings" / "udacity_vehdet_test_video.mcap"
@@ -155,11 +156,8 @@ def time_variant(name: str, frames: list[Frame], camera: Any) -> dict[str, Any]:
     log_ms: dict[str, list[float]] = defaultdict(list)
     camera_ms: list[float] = []
     naive_ms: list[float] = []
-    results_seen: list[dict[str, Any]] = []
     process = psutil.Process()
     start_rss = peak_rss = process.memory_info().rss
-    from replay.stacks.base import FrameContext
-
     for frame in frames:
         ctx = FrameContext(frame, camera)
         for stage, run in pipeline.stages:
@@ -181,7 +179,6 @@ def time_variant(name: str, frames: list[Frame], camera: Any) -> dict[str, Any]:
         for stage, result in ctx.results.items():
             naive.log(f"/{name}/{stage}", result)
         naive_ms.append((time.perf_counter() - began) * 1e3)
-        results_seen.append(ctx.results)
         if frame.index % 10 == 0:
             began = time.perf_counter()
             scalars.flush()  # its cost shared out over the frames since the last flush
@@ -189,8 +186,6 @@ def time_variant(name: str, frames: list[Frame], camera: Any) -> dict[str, Any]:
             memory.drain_as_bytes()
             naive_memory.drain_as_bytes()
         peak_rss = max(peak_rss, process.memory_info().rss)
-        if len(results_seen) > 2:
-            results_seen.pop(0)
     memory.drain_as_bytes()
     naive_memory.drain_as_bytes()
     return {
@@ -221,8 +216,6 @@ def sort_ms(frames: list[Frame], camera: Any) -> float:
     """SORT on the detections of bsd_baseline's detector (run first, outside the time)."""
     pipeline = Pipeline(load_variant("bsd_baseline"), camera)
     detector = dict(pipeline.stages)["detector"]
-    from replay.stacks.base import FrameContext
-
     detections = [detector(FrameContext(frame, camera)).boxes for frame in frames]
     tracker = SortTracker()
     times = []
