@@ -1,6 +1,7 @@
 """The main job's shape, ``replay run`` with two variants side by side, end to end (reading,
-decoding, stages, logging, writing the .rrd), with the variants on threads and decoding ahead
-on a reader thread, against the same run done in turn on one thread, in one process.
+decoding, stages, logging, writing the .rrd), with the stages one frame ahead on a worker thread
+(while the main thread logs) and decoding ahead on a reader thread, against the same run done in
+turn on one thread, in one process.
 
     python bench/bench_ab.py [RECORDING] [--frames 150] [--variant original --variant improved]
 """
@@ -41,7 +42,7 @@ def main() -> int:
             )
             ms = summary.seconds / summary.frames * 1e3
             base = base or ms
-            how = "variants on threads, decoding ahead" if parallel else "one thread, in turn (baseline)"
+            how = "stages a frame ahead on a thread" if parallel else "one thread, in turn (baseline)"
             print(f"{how:40} {ms:9.1f} {summary.fps:7.1f} {base / ms:8.2f}")
     return 0
 

@@ -323,7 +323,7 @@ def end_to_end() -> None:
             summary = run_recording(recording, variants, Path(tmp) / f"{parallel}.rrd", parallel=parallel)
             ms = summary.seconds / summary.frames * 1e3
             base = base or ms
-            how = "variants on threads, decoding ahead" if parallel else "one thread, in turn (baseline)"
+            how = "stages a frame ahead on a thread" if parallel else "one thread, in turn (baseline)"
             print(f"  {how:<40}{ms:9.1f} ms{summary.fps:8.1f} fps{base / ms:7.2f}x")
         print(f"  target >= 45 fps: {verdict(summary.fps >= 45.0)}")
         began = time.time()

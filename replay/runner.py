@@ -12,7 +12,7 @@ import sys
 import threading
 import time
 from collections.abc import Callable, Iterator
-from concurrent.futures import ThreadPoolExecutor
+from concurrent.futures import Future, ThreadPoolExecutor
 from contextlib import contextmanager, suppress
 from dataclasses import dataclass, replace
 from pathlib import Path
@@ -289,8 +289,9 @@ def run_recording(
     .rrd of the frames processed, its manifest marked partial with the signal that stopped it.
     ``video`` logs the camera and the stabilised frames as H.264 ``VideoStream`` instead of JPEG
     (a recording's own H.264/H.265 packets are passed through either way). ``parallel`` (the
-    default) runs the variants on threads and decodes ahead; False does all in turn on one thread
-    (the baseline of bench/bench_ab.py; the logged values are the same).
+    default) runs the stages one frame ahead on a worker thread while this one logs, and decodes
+    ahead; False does all in turn on one thread (the baseline of bench/bench_ab.py; the logged
+    values are the same, tests/test_pipelined_run.py).
     """
     # Installed before any output, so a signal during start-up also ends in a finished .rrd.
     with StopRequest().installed() as stop_request:
@@ -375,52 +376,69 @@ def _run(
     flushed = began
     # Started here, so that the finally below always stops it.
     web = _start_web_viewer(live, url) if live is not None and live.mode == "serve-web" and url else None
-    # Variants run side by side on threads (numpy, OpenCV and onnxruntime release the GIL in their
-    # heavy calls); every rr.log stays on this thread, whose time the frame was set on, in order.
-    workers = ThreadPoolExecutor(max_workers=len(pipelines)) if parallel and len(pipelines) > 1 else None
+    # Stages and logging overlap: while this thread logs frame n (rr.log, image encoding), the
+    # stages of frame n + 1 run on one worker thread, every variant in turn. numpy, OpenCV, the
+    # PNG/JPEG encoders and rerun's own threads release the GIL in their heavy calls, so the
+    # second core has work. One worker, not one per variant: three Python threads on 2 cores
+    # fought over the GIL (variants on threads ran at 0.78x one thread, bench/bench_perf.py).
+    # Every rr.log stays on this thread, whose time is set to the frame it logs. Results are
+    # immutable once returned, so frame n's are safe to read while frame n + 1's are computed.
+    worker = ThreadPoolExecutor(max_workers=1, thread_name_prefix="replay-stages") if parallel else None
+
+    def process(frame: Frame) -> list[dict[str, Any]]:
+        return [p.process(frame) for p in pipelines]
+
+    def log_frame(frame: Frame, per_variant: list[dict[str, Any]]) -> None:
+        nonlocal count, flushed
+        set_frame_time(rec, frame)
+        if scalars is not None:
+            scalars.set_frame(frame)
+        images.log("/camera", frame.image, frame.jpeg, frame.video)
+        if count == 0 and "width" not in manifest.extra:
+            manifest.extra.update(width=frame.image.shape[1], height=frame.image.shape[0])
+            _log_manifest(rec, manifest)
+        if frame.ground_truth is not None:
+            if count == 0:
+                truth = {"collision_frame": frame.ground_truth.collision_frame}
+                rec.send_property(TRUTH_PROPERTY, rr.AnyValues(json=json.dumps(truth)))
+            truth_logger.log(target, frame.ground_truth)  # type: ignore[arg-type]
+        for pipeline, results in zip(pipelines, per_variant, strict=True):
+            for stage, result in results.items():
+                result_logger.log(f"/{pipeline.variant.name}/{stage}", result)
+        count += 1
+        if progress is not None:
+            progress(count)
+        now = time.perf_counter()
+        if now - flushed >= flush_interval_s(now - began):
+            if scalars is not None:
+                scalars.flush()
+            rec.flush(timeout_sec=0)  # starts the write, does not wait for it
+            flushed = now
+
     try:
         frames = recording.frames(start, stop)
+        pending: tuple[Frame, Future[list[dict[str, Any]]]] | None = None
         for frame in prefetched(frames) if parallel else frames:
             if stop_request.requested:
                 interrupted = True
                 break
-            set_frame_time(rec, frame)
-            if scalars is not None:
-                scalars.set_frame(frame)
-            images.log("/camera", frame.image, frame.jpeg, frame.video)
-            if count == 0 and "width" not in manifest.extra:
-                manifest.extra.update(width=frame.image.shape[1], height=frame.image.shape[0])
-                _log_manifest(rec, manifest)
-            if frame.ground_truth is not None:
-                if count == 0:
-                    truth = {"collision_frame": frame.ground_truth.collision_frame}
-                    rec.send_property(TRUTH_PROPERTY, rr.AnyValues(json=json.dumps(truth)))
-                truth_logger.log(target, frame.ground_truth)  # type: ignore[arg-type]
-            if workers is not None:
-                outputs = [workers.submit(p.process, frame) for p in pipelines]
-                per_variant = [future.result() for future in outputs]
-            else:
-                per_variant = [p.process(frame) for p in pipelines]
-            for pipeline, results in zip(pipelines, per_variant, strict=True):
-                for stage, result in results.items():
-                    result_logger.log(f"/{pipeline.variant.name}/{stage}", result)
-            count += 1
-            if progress is not None:
-                progress(count)
-            now = time.perf_counter()
-            if now - flushed >= flush_interval_s(now - began):
-                if scalars is not None:
-                    scalars.flush()
-                rec.flush(timeout_sec=0)  # starts the write, does not wait for it
-                flushed = now
+            if worker is None:
+                log_frame(frame, process(frame))
+                continue
+            ahead = worker.submit(process, frame)
+            if pending is not None:
+                log_frame(pending[0], pending[1].result())
+            pending = (frame, ahead)
+        if pending is not None:  # the last frame, or the one in flight when a stop came
+            log_frame(pending[0], pending[1].result())
         # A signal during the last frame still stops the command (no serving, no next recording):
         # counted as an interruption, though the range may be whole.
         interrupted = interrupted or stop_request.requested
     except KeyboardInterrupt:
         interrupted = True
     finally:
-        if workers is not None:
-            workers.shutdown(wait=True, cancel_futures=True)
+        if worker is not None:
+            worker.shutdown(wait=True, cancel_futures=True)
         seconds = time.perf_counter() - began
         reason = stop_request.reason if interrupted else None
         images.close()

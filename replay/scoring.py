@@ -30,7 +30,6 @@ from collections.abc import Mapping, Sequence
 from dataclasses import dataclass, field
 
 import numpy as np
-from scipy.optimize import linear_sum_assignment
 
 
 @dataclass(frozen=True)
@@ -188,6 +187,9 @@ def match_frame(
     matched_truth: set[int] = set()
     tp = 0
     if len(detections) and len(truth):
+        # Imported here: scipy.optimize costs ~0.35 s, which a run's first frame need not wait for.
+        from scipy.optimize import linear_sum_assignment
+
         iou = _iou(detections, truth)
         rows, cols = linear_sum_assignment(-iou)
         for r, c in zip(rows, cols, strict=True):

@@ -236,3 +236,30 @@ def test_foreground_sizes_scale_with_the_image_width() -> None:
     assert (wide.erode_size, wide.dilate_size, wide.min_area) == (7, 11, 200)
     assert params.at_width(640) == replace(params, reference_width=0.0)
     assert ForegroundParams(min_area=50).at_width(1280).min_area == 50
+
+
+def test_region_grouping_matches_scipy_connected_components() -> None:
+    """The regions' own grouping (label propagation, issue 12: scipy.sparse's matrix
+    construction cost more than the search) gives scipy.sparse.csgraph's partition, numbered by
+    smallest member, on random box sets from sparse to fully joined, and the same regions as
+    formula 11 evaluated pair by pair."""
+    from scipy.sparse import csr_matrix
+    from scipy.sparse.csgraph import connected_components
+
+    from stages.looming.targets import _connected_groups, _pairwise_gaps, _within
+
+    rng = np.random.default_rng(12)
+    for _ in range(200):
+        n = int(rng.integers(1, 120))
+        corners = rng.uniform(0, 600, (n, 2))
+        boxes = np.hstack([corners, corners + rng.uniform(0, 40, (n, 2))])
+        sigma = float(rng.uniform(0, 60))
+        near = _within(boxes, sigma)
+        assert np.array_equal(near, _pairwise_gaps(boxes, boxes) <= sigma)
+        count, group = _connected_groups(near)
+        expected_count, expected = connected_components(csr_matrix(near), directed=False)
+        assert count == expected_count
+        # The same partition: each scipy component maps to exactly one of ours.
+        assert len(set(zip(expected.tolist(), group.tolist(), strict=True))) == count
+        firsts = [int(np.flatnonzero(group == g)[0]) for g in range(count)]
+        assert firsts == sorted(firsts)

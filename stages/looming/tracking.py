@@ -57,7 +57,6 @@ from collections import deque
 from dataclasses import dataclass, field
 
 import numpy as np
-from scipy.optimize import linear_sum_assignment
 
 from stages.looming.units import scaled_to_width
 
@@ -223,6 +222,9 @@ class TargetTracker:
         """(track index, detection index) pairs, Hungarian on distance, gated at match_distance."""
         if len(predicted) == 0 or len(detected) == 0:
             return []
+        # Imported here: scipy.optimize costs ~0.35 s to import, which the first frame need not wait for.
+        from scipy.optimize import linear_sum_assignment
+
         distance = np.linalg.norm(predicted[:, None, :] - detected[None, :, :], axis=2)
         allowed = distance <= self.params.match_distance
         # Larger than any sum of allowed distances, so one more allowed match always wins.

@@ -80,7 +80,6 @@ from __future__ import annotations
 from dataclasses import dataclass
 
 import numpy as np
-from scipy import stats
 
 from stages.looming.tracking import Track
 from stages.looming.units import scaled_to_width
@@ -276,6 +275,9 @@ class CollisionWarner:
         widths = np.asarray(track.sizes[-n:, 0], dtype=np.float64)
         if len(frames) < 3 or np.ptp(frames) == 0:
             return False
+        # Imported here: scipy.stats costs ~0.3 s to import, which the first frame need not wait for.
+        from scipy import stats
+
         confidence = float(2.0 * stats.norm.cdf(self.params.significance) - 1.0)
         _, _, low, _ = stats.theilslopes(widths, frames, alpha=confidence)
         return bool(low > 0.0)
