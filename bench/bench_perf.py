@@ -47,10 +47,10 @@ from replay.frames import Frame  # noqa: E402
 from replay.pipeline import Pipeline  # noqa: E402
 from replay.readers import open_recording  # noqa: E402
 from replay.rerun_log import (  # noqa: E402
+    CAMERA_ENTITY,
     ImageStreams,
     ResultLogger,
     ScalarColumns,
-    encode_jpeg,
     set_frame_time,
 )
 from replay.stacks.base import FrameContext  # noqa: E402
@@ -148,7 +148,8 @@ def time_variant(name: str, frames: list[Frame], camera: Any) -> dict[str, Any]:
     rec = rr.RecordingStream("adas_replay_bench_perf")
     memory = rec.memory_recording()
     scalars = ScalarColumns(rec)  # as replay run logs into a file: scalars as columns per flush
-    logger = ResultLogger(scalars, ImageStreams(rec))  # type: ignore[arg-type]
+    images = ImageStreams(rec)
+    logger = ResultLogger(scalars, images)  # type: ignore[arg-type]
     naive_rec = rr.RecordingStream("adas_replay_bench_naive")
     naive_memory = naive_rec.memory_recording()
     naive = NaiveLogger(naive_rec)
@@ -167,7 +168,7 @@ def time_variant(name: str, frames: list[Frame], camera: Any) -> dict[str, Any]:
         set_frame_time(rec, frame)
         scalars.set_frame(frame)
         began = time.perf_counter()
-        rec.log("/camera", rr.EncodedImage(contents=encode_jpeg(frame.image), media_type="image/jpeg"))
+        images.log(CAMERA_ENTITY, frame.image)
         camera_ms.append((time.perf_counter() - began) * 1e3)
         for stage, result in ctx.results.items():
             began = time.perf_counter()

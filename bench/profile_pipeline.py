@@ -22,7 +22,7 @@ sys.path.insert(0, str(ROOT))
 
 from replay.pipeline import Pipeline  # noqa: E402
 from replay.readers import open_recording  # noqa: E402
-from replay.rerun_log import ImageStreams, ResultLogger, set_frame_time  # noqa: E402
+from replay.rerun_log import CAMERA_ENTITY, ImageStreams, ResultLogger, set_frame_time  # noqa: E402
 from replay.variants import load_variant  # noqa: E402
 
 
@@ -41,13 +41,15 @@ def main() -> None:
     frames = list(recording.frames(0, args.frames))
     rec = rr.RecordingStream("adas_replay_profile")
     memory = rec.memory_recording()
-    logger = ResultLogger(rec, ImageStreams(rec))
+    images = ImageStreams(rec)
+    logger = ResultLogger(rec, images)
     profile = cProfile.Profile()
     for frame in frames:
         profile.enable()
         results = pipeline.process(frame)
         if args.log:
             set_frame_time(rec, frame)
+            images.log(CAMERA_ENTITY, frame.image, frame.jpeg, frame.video)
             for stage, result in results.items():
                 logger.log(f"/{args.variant}/{stage}", result)
         profile.disable()

@@ -9,6 +9,7 @@ Each stack draws its own result types in ``replay/stacks/<stack>/drawing.py``.
 
 from __future__ import annotations
 
+from dataclasses import dataclass
 from functools import singledispatch
 from typing import Any
 
@@ -19,6 +20,8 @@ import rerun as rr
 from replay.frames import Frame, VideoSample
 from replay.ground_truth import GroundTruth
 from replay.video_encode import H264Encoder
+
+CAMERA_ENTITY = "/camera"  # the raw camera frames, one image entity per recording
 
 JPEG_QUALITY = 85
 INLIER_COLOUR = (80, 220, 80)
@@ -97,7 +100,7 @@ def encode_jpeg(image: np.ndarray, quality: int = JPEG_QUALITY) -> bytes:
 def log_camera(rec: rr.RecordingStream, frame: Frame) -> None:
     """The camera frame, compressed: the source's JPEG when it has one, else encoded here."""
     jpeg = frame.jpeg if frame.jpeg is not None else encode_jpeg(frame.image)
-    rec.log("/camera", rr.EncodedImage(contents=jpeg, media_type="image/jpeg"))
+    rec.log(CAMERA_ENTITY, rr.EncodedImage(contents=jpeg, media_type="image/jpeg"))
 
 
 RERUN_CODECS = {"h264": rr.VideoCodec.H264, "h265": rr.VideoCodec.H265}
@@ -124,31 +127,63 @@ class ImageStreams:
         self.fps = fps
         self._mode: dict[str, str] = {}
         self._encoders: dict[str, H264Encoder] = {}
+        self._codecs: dict[str, Any] = {}
+        self._latest: dict[str, list[Any]] = {}  # what each path logged for its latest frame
 
     def log(
-        self, path: str, image: np.ndarray, jpeg: bytes | None = None, sample: VideoSample | None = None
+        self,
+        path: str,
+        image: np.ndarray,
+        jpeg: bytes | None = None,
+        sample: VideoSample | None = None,
+        *,
+        send: bool = True,
     ) -> None:
+        """Log one frame at ``path``; ``send=False`` only keeps it for ``log_shifted`` (for a
+        caller that logged the frame itself before, as ``replay tune`` logs the camera once)."""
         mode = self._mode.get(path)
         if mode is None:
             mode = self._start(path, image, sample)
+        logged: list[Any] = []
         if mode == "passthrough" and sample is not None:
-            self.rec.log(path, rr.VideoStream.from_fields(sample=sample.data, is_keyframe=sample.is_keyframe))
+            logged.append(rr.VideoStream.from_fields(sample=sample.data, is_keyframe=sample.is_keyframe))
         elif mode == "encode":
-            for packet in self._encoders[path].encode(image):
-                self.rec.log(
-                    path, rr.VideoStream.from_fields(sample=packet.data, is_keyframe=packet.is_keyframe)
-                )
+            logged += [
+                rr.VideoStream.from_fields(sample=packet.data, is_keyframe=packet.is_keyframe)
+                for packet in self._encoders[path].encode(image)
+            ]
         else:
             contents = jpeg if jpeg is not None else encode_jpeg(image)
-            self.rec.log(path, rr.EncodedImage(contents=contents, media_type="image/jpeg"))
+            logged.append(rr.EncodedImage(contents=contents, media_type="image/jpeg"))
+        if send:
+            for archetype in logged:
+                self.rec.log(path, archetype)
+        self._latest[path] = logged
+
+    def log_shifted(self, source: str, path: str, shift: tuple[float, float]) -> None:
+        """At ``path``, the frame ``source`` logged last (its JPEG or video samples, no
+        re-encoding) translated by ``shift``: what a stabilised frame is, drawn by the viewer."""
+        if source not in self._latest:
+            raise RuntimeError(f"log_shifted: nothing logged at {source} yet")
+        if path not in self._mode:
+            self._mode[path] = "shifted"
+            source_mode = self._mode[source]
+            if source_mode in ("passthrough", "encode"):
+                codec = self._codecs[source]
+                self.rec.log(path, rr.VideoStream(codec=codec), static=True)
+        self.rec.log(path, rr.Transform3D(translation=[shift[0], shift[1], 0.0]))
+        for archetype in self._latest[source]:
+            self.rec.log(path, archetype)
 
     def _start(self, path: str, image: np.ndarray, sample: VideoSample | None) -> str:
         if sample is not None and sample.is_keyframe:
             mode = "passthrough"
-            self.rec.log(path, rr.VideoStream(codec=RERUN_CODECS[sample.codec]), static=True)
+            self._codecs[path] = RERUN_CODECS[sample.codec]
+            self.rec.log(path, rr.VideoStream(codec=self._codecs[path]), static=True)
         elif self.video:
             mode = "encode"
             self._encoders[path] = H264Encoder(image.shape[1], image.shape[0], self.fps)
+            self._codecs[path] = rr.VideoCodec.H264
             self.rec.log(path, rr.VideoStream(codec=rr.VideoCodec.H264), static=True)
         else:
             mode = "jpeg"
@@ -266,8 +301,17 @@ def log_result(result: Any, rec: rr.RecordingStream, prefix: str) -> None:
     raise TypeError(f"no Rerun logging for {type(result).__name__}")
 
 
+@dataclass(frozen=True)
+class ShiftedCamera:
+    """A whole frame that is the camera image translated by ``shift`` (x, y pixels): logged as
+    the camera's own JPEG or video samples under a ``Transform3D`` translation, which the 2-D
+    view draws, so the frame costs no encoding (a stabilised frame is exactly this)."""
+
+    shift: tuple[float, float]
+
+
 @singledispatch
-def frame_images(result: Any) -> dict[str, np.ndarray]:
+def frame_images(result: Any) -> dict[str, np.ndarray | ShiftedCamera]:
     """Whole frames in a result (``{"frame": stabilised}``), logged under its prefix by the run's
     ``ImageStreams`` (JPEG or video), not by ``log_result``."""
     return {}
@@ -294,7 +338,10 @@ class ResultLogger:
     def log(self, prefix: str, result: Any) -> None:
         log_result(result, self.rec, prefix)
         for name, image in frame_images(result).items():
-            self.images.log(f"{prefix}/{name}", image)
+            if isinstance(image, ShiftedCamera):
+                self.images.log_shifted(CAMERA_ENTITY, f"{prefix}/{name}", image.shift)
+            else:
+                self.images.log(f"{prefix}/{name}", image)
         state = event_state(result)
         if state is not None:
             value, text, level = state

@@ -27,6 +27,7 @@ from replay.markers import RunScore, score_run
 from replay.markers_log import log_markers, marker_views
 from replay.pipeline import Pipeline
 from replay.rerun_log import (
+    CAMERA_ENTITY,
     GroundTruthLogger,
     ImageStreams,
     ResultLogger,
@@ -393,7 +394,7 @@ def _run(
         set_frame_time(rec, frame)
         if scalars is not None:
             scalars.set_frame(frame)
-        images.log("/camera", frame.image, frame.jpeg, frame.video)
+        images.log(CAMERA_ENTITY, frame.image, frame.jpeg, frame.video)
         if count == 0 and "width" not in manifest.extra:
             manifest.extra.update(width=frame.image.shape[1], height=frame.image.shape[0])
             _log_manifest(rec, manifest)

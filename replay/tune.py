@@ -33,6 +33,7 @@ from replay.markers import score_run
 from replay.markers_log import log_markers, marker_views
 from replay.pipeline import Pipeline
 from replay.rerun_log import (
+    CAMERA_ENTITY,
     GroundTruthLogger,
     ImageStreams,
     ResultLogger,
@@ -128,10 +129,14 @@ class Tuner:
         pipeline.stack.log_static(self.rec, named.name, pipeline.stage_names)
         self.rec.send_blueprint(self._blueprint())
         self._log_manifest()
-        logger = ResultLogger(self.rec, ImageStreams(self.rec))
+        images = ImageStreams(self.rec)
+        logger = ResultLogger(self.rec, images)
         first_frame_s = 0.0
         for i, frame in enumerate(self.frames):
             set_frame_time(self.rec, frame)
+            # The camera was logged once for every run (_log_drive); kept here for the frames a
+            # stage shows as the camera image shifted (the stabilised frame).
+            images.log(CAMERA_ENTITY, frame.image, frame.jpeg, frame.video, send=False)
             for stage, result in pipeline.process(frame).items():
                 logger.log(f"/{named.name}/{stage}", result)
             if i == 0:
@@ -193,7 +198,7 @@ class Tuner:
         truth_logger = GroundTruthLogger()
         for i, frame in enumerate(self.frames):
             set_frame_time(self.rec, frame)
-            images.log("/camera", frame.image, frame.jpeg, frame.video)
+            images.log(CAMERA_ENTITY, frame.image, frame.jpeg, frame.video)
             if frame.ground_truth is not None:
                 if i == 0:
                     truth = {"collision_frame": frame.ground_truth.collision_frame}

@@ -108,8 +108,10 @@ def test_ctrl_c_keeps_what_finished(tmp_path: Path) -> None:
         str(output),
         "--workers",
         "1",
+        # Long enough a slice that the signal lands mid-batch: at 20 frames a drive took ~1 s
+        # once the runner pipelined, and the whole batch could end before the signal came.
         "--frames",
-        "0:20",
+        "0:90",
         "--variant",
         "original",
         "--no-progress",
@@ -132,6 +134,6 @@ def test_ctrl_c_keeps_what_finished(tmp_path: Path) -> None:
         output,
         ["original"],
         workers=1,
-        frames=(0, 20),
+        frames=(0, 90),
     )
     assert again.skipped == len(finished) and again.done == 0

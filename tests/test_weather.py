@@ -68,3 +68,39 @@ def test_fit_recovers_separable_classes() -> None:
     scores = a[:, 0] + ((features - mean) / std) @ a[:, 1:].T
     predicted = [LABELS[i] for i in np.argmax(scores, axis=1)]
     assert predicted == labels
+
+
+@pytest.mark.parametrize("size", [(1280, 720), (432, 240)], ids=["1280x720", "432x240"])
+def test_accuracy_at_other_frame_sizes(size: tuple[int, int]) -> None:
+    """The bundled weights at frame sizes they were not fitted at (640x360): the features are
+    computed at the variant's working width (320 px), so a 1280x720 frame is judged as a 640x360
+    one; held-out seeds as above."""
+    from dataclasses import replace
+
+    from replay.synth import make_scenario, synthesize
+
+    width, height = size
+    classifier = bundled_classifier()
+    assert classifier.params.working_width == 320
+    correct = total = 0
+    for name in SCENARIOS:
+        for weather in ("sunny", "overcast", "foggy"):
+            base = make_scenario(name, seed=HELD_OUT_SEEDS[0], n_frames=13, weather=weather)
+            k = width / base.camera.width
+            camera = replace(
+                base.camera,
+                width=width,
+                height=height,
+                fx=base.camera.fx * k,
+                fy=base.camera.fy * k,
+                cx=base.camera.cx * k,
+                cy=base.camera.cy * k,
+            )
+            for frame in synthesize(replace(base, camera=camera)):
+                if frame.index % 6:
+                    continue
+                result = classifier.classify(cv2.cvtColor(frame.image, cv2.COLOR_BGR2GRAY))
+                correct += result.label == frame.ground_truth.weather
+                total += 1
+    print(f"weather accuracy at {width}x{height}: {correct / total:.3f} on {total} frames")
+    assert correct / total >= 0.90

@@ -164,7 +164,8 @@ class LGMD:
         return m.astype(np.float32)
 
     def step(self, frame: np.ndarray, mask: np.ndarray | None = None) -> LGMDResult:
-        """Advance one frame; frame is HxW uint8 grey or HxWx3 BGR, mask an optional HxW bool."""
+        """Advance one frame; frame is HxW uint8 grey or HxWx3 BGR, mask an optional bool mask of
+        the frame at any size (HxW, or smaller with the same aspect)."""
         p = self.params
         lum = self._luminance(frame)
         if self._prev_luminance is None or self._prev_luminance.shape != lum.shape:
@@ -172,8 +173,13 @@ class LGMD:
             self.reset()
             self._prev_luminance = lum
             self._prev_p = np.zeros_like(lum)
-        if mask is not None and np.asarray(mask).shape[:2] != np.asarray(frame).shape[:2]:
-            raise ValueError(f"mask shape {np.asarray(mask).shape} does not match frame {frame.shape}")
+        if mask is not None:
+            # Any size of the frame's shape (a foreground found at a working width is smaller):
+            # it is resized to the layers' grid anyway.
+            mask_h, mask_w = np.asarray(mask).shape[:2]
+            frame_h, frame_w = np.asarray(frame).shape[:2]
+            if np.asarray(mask).ndim != 2 or abs(mask_w * frame_h - mask_h * frame_w) > max(frame_w, frame_h):
+                raise ValueError(f"mask shape {np.asarray(mask).shape} does not match frame {frame.shape}")
         assert self._prev_p is not None
 
         # Formula 10: rectified luminance change, blended with the delayed P when w_f > 0.

@@ -91,6 +91,12 @@ class ForegroundParams:
     # ``stages.looming.road``), so the road cancels and what stands on it remains.
     road_plane: bool = False
     max_speed_mps: float = 50.0  # bounds the search of the road's advance between the two frames
+    # Frames wider than this are differenced shrunk to this width (ours, issue 12; 0 = as given).
+    # The boxes come back in the frame's pixels, the mask stays at the working size. A 1280 px
+    # frame costs a quarter of the pixels, and reference_width = working_width judges it exactly
+    # as a frame that size: at 1280x720 the foreground of ``improved`` took 20 ms, at 640 px 5 ms
+    # (bench/bench_perf.py).
+    working_width: int = 0
 
     def at_width(self, width: int) -> ForegroundParams:
         """These parameters for frames ``width`` px wide."""
@@ -103,6 +109,8 @@ class ForegroundParams:
             raise ValueError(f"kernel sizes must be >= 0, got {self.erode_size}, {self.dilate_size}")
         if self.min_area < 0:
             raise ValueError(f"min_area must be >= 0, got {self.min_area}")
+        if self.working_width < 0:
+            raise ValueError(f"working_width must be >= 0 (0 = the frame's own), got {self.working_width}")
         if self.baseline_s < 0 or self.reference_width < 0:
             raise ValueError(
                 f"baseline_s and reference_width must be >= 0, got {self.baseline_s}, {self.reference_width}"
@@ -119,6 +127,9 @@ class Foreground:
     areas: np.ndarray  # (n,) int64, pixel count of each component (not its box area)
     # With road-plane compensation: the camera's speed the road's advance implies (m/s).
     road_speed_mps: float | None = None
+    # Frame pixels per pixel of ``difference`` and ``mask``, x and y (> 1 when found at a working
+    # width; ``boxes`` and ``areas`` are in frame pixels either way).
+    scale: tuple[float, float] = (1.0, 1.0)
 
 
 def _kernel(size: int) -> np.ndarray | None:

@@ -38,6 +38,11 @@ class WeatherParams:
     feature_mean: tuple[float, ...] = ()  # standardisation fitted with a
     feature_std: tuple[float, ...] = ()
     downsample: int = 2  # features are computed on a 1/downsample image (statistics barely change)
+    # Pixels (ours, issue 12; 0 = use downsample). The features are computed on the frame resized
+    # to this width instead: sharpness and contrast are differences of neighbouring pixels, so
+    # they depend on the resolution, and the weights hold where they were fitted (320 px: the
+    # 640x360 drives at downsample 2, scripts/fit_weather.py). At 1280x720 it is also 4x cheaper.
+    working_width: int = 0
 
     def __post_init__(self) -> None:
         n = len(FEATURES)
@@ -49,6 +54,8 @@ class WeatherParams:
             raise ValueError(f"feature_mean and feature_std need {n} values each")
         if self.downsample < 1:
             raise ValueError(f"downsample must be >= 1, got {self.downsample}")
+        if self.working_width < 0:
+            raise ValueError(f"working_width must be >= 0 (0 = use downsample), got {self.working_width}")
 
 
 @dataclass(frozen=True)
@@ -71,11 +78,16 @@ class Weather:
     label: str
 
 
-def weather_features(gray: np.ndarray, downsample: int = 1) -> WeatherFeatures:
-    """Formulas 4-9 on a grey uint8 image."""
+def weather_features(gray: np.ndarray, downsample: int = 1, width: int = 0) -> WeatherFeatures:
+    """Formulas 4-9 on a grey uint8 image, shrunk to ``width`` px wide when it is wider (else,
+    with no ``width``, by ``downsample``)."""
     if gray.ndim != 2 or gray.dtype != np.uint8:
         raise ValueError(f"expected a grey uint8 image, got {gray.dtype} {gray.shape}")
-    if downsample > 1:
+    if width > 0:
+        if gray.shape[1] > width:
+            height = max(1, round(gray.shape[0] * width / gray.shape[1]))
+            gray = cv2.resize(gray, (width, height), interpolation=cv2.INTER_AREA)
+    elif downsample > 1:
         gray = cv2.resize(
             gray, (gray.shape[1] // downsample, gray.shape[0] // downsample), interpolation=cv2.INTER_AREA
         )
@@ -148,7 +160,7 @@ class WeatherClassifier:
         self._std = np.asarray(params.feature_std, dtype=np.float64)
 
     def classify(self, gray: np.ndarray) -> Weather:
-        features = weather_features(gray, self.params.downsample)
+        features = weather_features(gray, self.params.downsample, self.params.working_width)
         x = (features.vector() - self._mean) / self._std
         scores = self._a[:, 0] + self._a[:, 1:] @ x
         label = LABELS[int(np.argmax(scores))]

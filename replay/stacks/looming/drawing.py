@@ -11,6 +11,7 @@ from replay.rerun_log import (
     INLIER_COLOUR,
     OUTLIER_COLOUR,
     WARNING_COLOURS,
+    ShiftedCamera,
     event_state,
     frame_images,
     log_result,
@@ -115,8 +116,8 @@ def _(result: GlobalMotion, rec: rr.RecordingStream, prefix: str) -> None:
             origins=centres,
             vectors=result.cell_vectors.astype(np.float32) * ARROW_SCALE,
             colors=colours,
-            labels=[f"({v[0]:+.2f}, {v[1]:+.2f})" for v in result.cell_vectors],
-            show_labels=False,
+            # No per-cell labels: the viewer shows each arrow's vector on hover, and 81 formatted
+            # strings a frame cost ~0.3 ms at 1280x720 (bench/bench_perf.py).
         ),
     )
     x0, y0 = cells[:, 0].min(), cells[:, 1].min()
@@ -137,8 +138,12 @@ def _(result: GlobalMotion, rec: rr.RecordingStream, prefix: str) -> None:
 
 
 @frame_images.register
-def _(result: Stabilized) -> dict[str, np.ndarray]:
-    return {"frame": result.frame}
+def _(result: Stabilized) -> dict[str, np.ndarray | ShiftedCamera]:
+    # The stabilised frame is the camera frame translated by the compensation (Fig. 2), so the
+    # viewer draws it as such: the camera's own JPEG under a Transform3D, no second encoding
+    # (3 ms a frame at 1280x720) and the same bytes in the .rrd. The stage's own frame (grey)
+    # is what the later stages read.
+    return {"frame": ShiftedCamera(result.compensation)}
 
 
 @log_result.register
@@ -200,8 +205,10 @@ def _(result: Weather, rec: rr.RecordingStream, prefix: str) -> None:
 
 @log_result.register
 def _(result: Foreground, rec: rr.RecordingStream, prefix: str) -> None:
-    mask, (scale_x, scale_y) = shrink_mask(result.mask)
+    mask, (shrink_x, shrink_y) = shrink_mask(result.mask)
     ok, png = cv2.imencode(".png", mask)
+    # Shrunk for the log, and found at the stage's working width: both scales lay it over the frame.
+    scale_x, scale_y = shrink_x * result.scale[0], shrink_y * result.scale[1]
     rec.log(f"{prefix}/mask", rr.Transform3D(scale=[scale_x, scale_y, 1.0]))
     # Half transparent, over the frame it was found in (images draw at -10 by default).
     rec.log(

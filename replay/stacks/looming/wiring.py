@@ -36,6 +36,8 @@ def stabilized_gray(ctx: FrameContext) -> np.ndarray:
     stabilized: Stabilized | None = ctx.results.get("stabilization")
     if stabilized is None:
         return ctx.gray
+    if stabilized.frame.ndim == 2:
+        return stabilized.frame
     if "stabilized_gray" not in ctx.cache:
         ctx.cache["stabilized_gray"] = cv2.cvtColor(stabilized.frame, cv2.COLOR_BGR2GRAY)
     return ctx.cache["stabilized_gray"]
@@ -69,7 +71,10 @@ def _stabilization(params: StabilizationParams, earlier: dict[str, Any]) -> Stag
 
     def run(ctx: FrameContext) -> Stabilized:
         motion: GlobalMotion = ctx.results["global_motion"]
-        return stabilizer.update(ctx.frame.image, motion.vector, valid=motion.valid)
+        # The grey frame: every later stage reads the stabilised frame in grey, and the viewer
+        # shows it as the camera image under the same shift (drawing.py), so a colour warp
+        # (2.4 ms at 1280x720) and its JPEG (3 ms) bought nothing.
+        return stabilizer.update(ctx.gray, motion.vector, valid=motion.valid)
 
     return run
 
@@ -106,7 +111,19 @@ def _foreground(params: ForegroundParams, earlier: dict[str, Any]) -> StageRunne
         gray = stabilized_gray(ctx)
         now = time_s(ctx)
         stabilized: Stabilized | None = ctx.results.get("stabilization")
-        valid = _valid_area(gray.shape, stabilized.compensation) if stabilized is not None else None
+        compensation = stabilized.compensation if stabilized is not None else None
+        height, width = gray.shape
+        scale_x = scale_y = 1.0
+        if params.working_width and width > params.working_width:
+            size = (params.working_width, max(1, round(height * params.working_width / width)))
+            scale_x, scale_y = width / size[0], height / size[1]
+            # Area averaging: each working pixel is the mean of its block, as a lower-resolution
+            # sensor would see it (and the block's noise averages down).
+            gray = cv2.resize(gray, size, interpolation=cv2.INTER_AREA)
+            camera = camera.with_size(*size) if camera is not None else None
+            if compensation is not None:
+                compensation = (compensation[0] / scale_x, compensation[1] / scale_y)
+        valid = _valid_area(gray.shape, compensation) if compensation is not None else None
         if recent and recent[-1][1].shape != gray.shape:
             recent.clear()
         q = 0.0
@@ -124,17 +141,26 @@ def _foreground(params: ForegroundParams, earlier: dict[str, Any]) -> StageRunne
         else:
             before_time, before, before_valid = now, gray, valid
         both = valid if before_valid is None else (before_valid if valid is None else valid & before_valid)
-        width = gray.shape[1]
-        if width not in scaled:
-            scaled[width] = params.at_width(width)
+        working = gray.shape[1]
+        if working not in scaled:
+            scaled[working] = params.at_width(working)
         if not params.road_plane or camera is None or len(recent) < 2:
-            return extract_foreground(before, gray, scaled[width], valid=both)
-        advance = sum(entry[3] for entry in list(recent)[1:])
-        road = compensate_road(before, gray, camera.horizon_row(), camera.cx, advance)
-        area = road.valid if both is None else road.valid & both
-        found = extract_foreground(road.warped, gray, scaled[width], valid=area)
-        span = max(now - before_time, 1e-3)
-        return replace(found, road_speed_mps=advance * camera.fy * camera.mounting_height_m / span)
+            found = extract_foreground(before, gray, scaled[working], valid=both)
+        else:
+            advance = sum(entry[3] for entry in list(recent)[1:])
+            road = compensate_road(before, gray, camera.horizon_row(), camera.cx, advance)
+            area = road.valid if both is None else road.valid & both
+            found = extract_foreground(road.warped, gray, scaled[working], valid=area)
+            span = max(now - before_time, 1e-3)
+            found = replace(found, road_speed_mps=advance * camera.fy * camera.mounting_height_m / span)
+        if scale_x == scale_y == 1.0:
+            return found
+        return replace(
+            found,
+            boxes=found.boxes * np.array([scale_x, scale_y, scale_x, scale_y]),
+            areas=np.rint(found.areas * (scale_x * scale_y)).astype(np.int64),
+            scale=(scale_x, scale_y),
+        )
 
     return run
 
