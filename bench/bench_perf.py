@@ -62,11 +62,25 @@ STACKS = {
     "blindspot": ("seed 001", ["bsd_baseline", "bsd_proposed"]),
     "cascade": ("seed 002", ["vj_passive", "vj_active"]),
 }
-# Issue 12's targets on this machine (2 cores), per variant, in ms per frame.
+# Issue 12's stage-level targets on this machine (2 cores), per variant: (text, check) where check
+# takes the variant's {stage: median ms} and its logging ms. The end-to-end targets (seed 001 >= 60
+# fps, the A/B run >= 45 fps, startup) are checked by the ``replay run`` section at the end.
 TARGETS = {
-    ("looming", "1280x720"): ("stages <= 6 ms, logging <= 3 ms", 6.0, 3.0, None),
-    ("blindspot", "1280x720"): (">= 60 fps end to end", None, None, 60.0),
-    ("cascade", "640x480"): ("cascade + LK >= 60 fps", None, None, 60.0),
+    ("looming", "1280x720"): (
+        "stages <= 6 ms, logging <= 3 ms",
+        lambda stages, logging: sum(stages.values()) <= 6.0 and logging <= 3.0,
+        lambda stages, logging: f"stages {sum(stages.values()):.1f} ms, logging {logging:.1f} ms",
+    ),
+    ("blindspot", "1280x720"): (
+        "lanes <= 3 ms",
+        lambda stages, logging: stages["lanes"] <= 3.0,
+        lambda stages, logging: f"lanes {stages['lanes']:.2f} ms",
+    ),
+    ("cascade", "640x480"): (
+        "cascade + LK >= 60 fps",
+        lambda stages, logging: 1e3 / (stages["cascade"] + stages["tracking"]) >= 60.0,
+        lambda stages, logging: f"{1e3 / (stages['cascade'] + stages['tracking']):.1f} fps",
+    ),
 }
 WARM_UP = 2
 
@@ -278,19 +292,12 @@ def report(stack: str, size: str, decode: float, timings: dict[str, dict[str, An
     target = TARGETS.get((stack, size))
     if target is None:
         return
-    text, stage_limit, log_limit, fps_limit = target
+    text, check, describe = target
     for n in names:
         t = timings[n]
-        stages_total = sum(median(v) for v in t["stage_ms"].values())
+        stages = {stage: median(v) for stage, v in t["stage_ms"].items()}
         logging_total = sum(median(v) for v in t["log_ms"].values())
-        fps = 1e3 / (stages_total + decode + logging_total + median(t["camera_ms"]))
-        if stage_limit is not None:
-            ok = stages_total <= stage_limit and logging_total <= log_limit
-            got = f"stages {stages_total:.1f} ms, logging {logging_total:.1f} ms"
-        else:
-            ok = fps >= fps_limit
-            got = f"{fps:.1f} fps"
-        print(f"  target {text}: {n} {got}: {verdict(ok)}")
+        print(f"  target {text}: {n} {describe(stages, logging_total)}: {verdict(check(stages, logging_total))}")
 
 
 STARTUP_CHILD = """
@@ -308,25 +315,57 @@ run_recording(open_recording(sys.argv[2]), [load_variant("original"), load_varia
 """
 
 
+# The end-to-end runs (``replay run`` into an .rrd on disk): (what, size, variants, fps target).
+END_TO_END = [
+    ("seed 000, the main job: original + improved", "1280x720", ["original", "improved"], 45.0),
+    ("seed 000 original", "1280x720", ["original"], None),
+    ("seed 000 improved", "1280x720", ["improved"], None),
+    ("seed 001 bsd_baseline", "1280x720", ["bsd_baseline"], 60.0),
+    ("seed 001 bsd_proposed", "1280x720", ["bsd_proposed"], 60.0),
+    ("seed 002 vj_passive", "640x480", ["vj_passive"], None),
+    ("seed 002 vj_active", "640x480", ["vj_active"], None),
+]
+END_TO_END_FRAMES = 150
+
+
+def _drive_at(size_text: str, folder: Path) -> Path:
+    """The clip's frames (forward, back, forward...) at ``size_text`` as an MCAP of JPEG frames,
+    as a recording would hold them: the run decodes each frame as it would any drive's."""
+    from replay.mcap_writer import DriveWriter
+
+    width, height = (int(v) for v in size_text.split("x"))
+    frames, camera, _ = frames_at((width, height), END_TO_END_FRAMES)
+    path = folder / f"clip_{size_text}.mcap"
+    with DriveWriter(path, camera, fps=25.0, source=CLIP.name) as writer:
+        for frame in frames:
+            writer.write_frame(frame.timestamp_ns, frame.image)
+    return path
+
+
 def end_to_end() -> None:
-    """The main job's shape: ``replay run`` with two variants, reading to the written .rrd."""
+    """``replay run`` end to end (reading, decoding, stages, logging, writing the .rrd), each
+    stack's shape beside the same run on one thread (no pipelining), and the startup time."""
     import subprocess
     import tempfile
 
     from replay.runner import run_recording
 
-    recording = open_recording(CLIP)
-    variants = [load_variant("original"), load_variant("improved")]
-    print(f"\nreplay run, original + improved side by side, {CLIP.name} (1280x720), written to disk:")
+    print(f"\nreplay run end to end, {END_TO_END_FRAMES} frames written to disk; fps, one thread = baseline:")
+    print(f"  {'what':<46}{'size':>10}{'one thread':>12}{'pipelined':>11}{'speedup':>9}  target")
     with tempfile.TemporaryDirectory() as tmp:
-        base = None
-        for parallel in (False, True):
-            summary = run_recording(recording, variants, Path(tmp) / f"{parallel}.rrd", parallel=parallel)
-            ms = summary.seconds / summary.frames * 1e3
-            base = base or ms
-            how = "stages a frame ahead on a thread" if parallel else "one thread, in turn (baseline)"
-            print(f"  {how:<40}{ms:9.1f} ms{summary.fps:8.1f} fps{base / ms:7.2f}x")
-        print(f"  target >= 45 fps: {verdict(summary.fps >= 45.0)}")
+        drives = {size: _drive_at(size, Path(tmp)) for size in {size for _, size, _, _ in END_TO_END}}
+        for what, size, names, target in END_TO_END:
+            recording = open_recording(drives[size])
+            variants = [load_variant(n) for n in names]
+            fps = {}
+            for parallel in (False, True):
+                out = Path(tmp) / f"{'-'.join(names)}-{parallel}.rrd"
+                fps[parallel] = run_recording(recording, variants, out, parallel=parallel).fps
+            goal = f">= {target:.0f} fps: {verdict(fps[True] >= target)}" if target else ""
+            print(
+                f"  {what:<46}{size:>10}{fps[False]:12.1f}{fps[True]:11.1f}"
+                f"{fps[True] / fps[False]:8.2f}x  {goal}"
+            )
         began = time.time()
         child = subprocess.run(
             [sys.executable, "-c", STARTUP_CHILD, str(began), str(CLIP), str(Path(tmp) / "startup.rrd")],

@@ -17,7 +17,11 @@ from stages.blindspot.detector import Detector, DetectorParams, expected_output
 
 BUNDLED_MODELS = Path(__file__).parent / "models"
 DEFAULT_NAMES = BUNDLED_MODELS / "coco.names"
-THREADS = 2  # the replay runs stages side by side; one detector should not take every core
+# One intra-op thread, and it sleeps when idle: the runner's stages run on one worker thread
+# while the main thread logs, so the detector has one core. Two threads that spin between calls
+# (onnxruntime's default) took the logging thread's core: seed 001 at 1280x720 ran at 49 fps
+# pipelined, 76 fps like this (bench/bench_perf.py); ``replay batch`` gives each drive one CPU.
+THREADS = 1
 
 
 def _one_line(exc: BaseException) -> str:
@@ -55,6 +59,7 @@ def open_session(model_path: Path) -> ort.InferenceSession:
     options = ort.SessionOptions()
     options.intra_op_num_threads = THREADS
     options.inter_op_num_threads = 1
+    options.add_session_config_entry("session.intra_op.allow_spinning", "0")
     options.graph_optimization_level = ort.GraphOptimizationLevel.ORT_ENABLE_ALL
     options.log_severity_level = 3  # errors only: the message we raise says what went wrong
     try:
