@@ -297,7 +297,8 @@ def report(stack: str, size: str, decode: float, timings: dict[str, dict[str, An
         t = timings[n]
         stages = {stage: median(v) for stage, v in t["stage_ms"].items()}
         logging_total = sum(median(v) for v in t["log_ms"].values())
-        print(f"  target {text}: {n} {describe(stages, logging_total)}: {verdict(check(stages, logging_total))}")
+        ok = verdict(check(stages, logging_total))
+        print(f"  target {text}: {n} {describe(stages, logging_total)}: {ok}")
 
 
 STARTUP_CHILD = """
