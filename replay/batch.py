@@ -193,26 +193,21 @@ def _run_on_ray(  # noqa: PLR0913 - the batch's settings, passed through once
         task.remote(str(d.path), variants, str(output / f"{d.stem}.rrd"), frames, [str(p) for p in labels]): d
         for d in drives
     }
+    from replay.runner import StopRequest
+
+    # Ctrl-C and SIGTERM set a flag, read between short waits: a KeyboardInterrupt raised by
+    # Python's own handler could land inside a Ray call, which took it as its own (the batch then
+    # ran to the end under a loaded machine, tests/test_batch.py).
+    stop = StopRequest()
     try:
         remaining = list(refs)
-        while remaining:
-            ready, remaining = ray.wait(remaining, num_returns=1)
-            drive = refs[ready[0]]
-            try:
-                answer = ray.get(ready[0])
-            except Exception as exc:  # the task died twice, or raised: that drive's error, not the batch's
-                text = str(exc).strip().splitlines()[-1] if str(exc).strip() else type(exc).__name__
-                answer = {
-                    "rows": [{"drive": drive.path.name, "variant": "", "error": f"worker failed: {text}"}]
-                }
-            failed = any(row.get("error") for row in answer["rows"])
-            result.failed += failed
-            result.done += not failed
-            if answer.get("final"):  # a worker that died is tried again on the next run
-                (output / f"{drive.stem}.json").write_text(json.dumps(answer, default=str))
-            result.rows += answer["rows"]
-            if progress is not None:
-                progress(result.done + result.failed, len(refs))
+        with stop.installed():
+            while remaining and not stop.requested:
+                ready, remaining = ray.wait(remaining, num_returns=1, timeout=0.25)
+                if ready:
+                    _collect(ray, ready[0], refs[ready[0]], output, result, progress, len(refs))
+        if stop.requested:
+            raise KeyboardInterrupt
     except KeyboardInterrupt:
         result.interrupted = True
         for ref in remaining:
@@ -220,6 +215,31 @@ def _run_on_ray(  # noqa: PLR0913 - the batch's settings, passed through once
     finally:
         if started_here:
             ray.shutdown()
+
+
+def _collect(  # noqa: PLR0913 - the batch's state, passed through
+    ray: Any,
+    ref: Any,
+    drive: Drive,
+    output: Path,
+    result: BatchResult,
+    progress: Callable[[int, int], None] | None,
+    total: int,
+) -> None:
+    """One finished drive's rows into ``result`` (and its .json, when final)."""
+    try:
+        answer = ray.get(ref)
+    except Exception as exc:  # the task died twice, or raised: that drive's error, not the batch's
+        text = str(exc).strip().splitlines()[-1] if str(exc).strip() else type(exc).__name__
+        answer = {"rows": [{"drive": drive.path.name, "variant": "", "error": f"worker failed: {text}"}]}
+    failed = any(row.get("error") for row in answer["rows"])
+    result.failed += failed
+    result.done += not failed
+    if answer.get("final"):  # a worker that died is tried again on the next run
+        (output / f"{drive.stem}.json").write_text(json.dumps(answer, default=str))
+    result.rows += answer["rows"]
+    if progress is not None:
+        progress(result.done + result.failed, total)
 
 
 def write_tables(rows: list[dict[str, Any]], output: Path) -> None:

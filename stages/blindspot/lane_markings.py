@@ -552,14 +552,15 @@ def detect_markings(
     params: MarkingParams,
     windows: Mapping[str, SearchWindow] | None,
 ) -> LaneMarkings:
-    """Edge pairs on the sampled rows and the inner-edge points of each boundary.
+    """Edge pairs on the sampled rows and the inner-edge points of each boundary. ``gray`` is the
+    grey frame, or the BGR frame, of which only the sampled rows are converted (the same values).
 
     ``windows``: a search window per tracked (or predicted) boundary; None searches the whole lower
     image and seeds the boundaries from the lateral histogram.
     """
-    if gray.ndim != 2:
-        raise ValueError(f"gray must be a HxW image, got shape {gray.shape}")
-    h, w = gray.shape
+    if gray.ndim != 2 and not (gray.ndim == 3 and gray.shape[2] == 3):
+        raise ValueError(f"gray must be a HxW grey or HxWx3 BGR image, got shape {gray.shape}")
+    h, w = gray.shape[:2]
     if (w, h) != (geometry.camera.width, geometry.camera.height):
         raise ValueError(
             f"image {w}x{h} does not match the camera {geometry.camera.width}x{geometry.camera.height}"
@@ -574,7 +575,10 @@ def detect_markings(
     # Formula 1 on the searched rows only: the 1x3 kernel has no vertical extent, so gathering the
     # rows first gives the same values as filtering the whole image.
     # cv2.Sobel(dx=1, ksize=1)'s kernel through filter2D: the same values, a third of the time here.
-    gx = cv2.filter2D(gray[rows], cv2.CV_16S, _SOBEL_DX)
+    sampled = gray[rows]
+    if sampled.ndim == 3:  # BGR: only the searched rows converted, a fifth of the frame's cost
+        sampled = cv2.cvtColor(sampled, cv2.COLOR_BGR2GRAY)
+    gx = cv2.filter2D(sampled, cv2.CV_16S, _SOBEL_DX)
     strength = cv2.convertScaleAbs(gx)
     # For display each searched row stands for the rows around it.
     edge_strength[geometry.first_row :] = strength[geometry.display_index]

@@ -19,7 +19,6 @@ from __future__ import annotations
 
 from dataclasses import dataclass, replace
 
-import cv2
 import numpy as np
 
 from stages.blindspot.lane_fit import FitParams, LaneFits, LaneFitter, Prediction
@@ -92,9 +91,8 @@ class LaneTracker:
         self.vanishing = VanishingEstimator(vanishing, camera)
 
     def update(self, gray: np.ndarray, dt_s: float | None = None) -> LaneResult:
-        """Process one frame (HxW grey, or HxWx3 BGR converted here); dt_s defaults to frame_interval_s."""
-        if gray.ndim == 3:
-            gray = cv2.cvtColor(gray, cv2.COLOR_BGR2GRAY)
+        """Process one frame (HxW grey, or HxWx3 BGR, of which only the searched rows are
+        converted); dt_s defaults to frame_interval_s."""
         preds = self.fitter.predict(dt_s)
         windows = None
         if self.fitter.has_ego():
