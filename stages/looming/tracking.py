@@ -160,8 +160,10 @@ def _centres(boxes: np.ndarray) -> np.ndarray:
 
 
 def _ls_slope(t: np.ndarray, y: np.ndarray) -> float:
-    dt = t - t.mean()
-    return float(np.dot(dt, y - y.mean()) / np.dot(dt, dt))
+    # The centred t sums to zero, so dot(dt, y) is dot(dt, y - mean(y)): one mean fewer. Sums,
+    # not np.mean: for the ten-odd points of a track its overhead was most of the cost.
+    dt = t - t.sum() / t.size
+    return float(np.dot(dt, y) / np.dot(dt, dt))
 
 
 def edge_cues(frames: np.ndarray, centres: np.ndarray, sizes: np.ndarray) -> tuple[float, float]:
@@ -315,11 +317,12 @@ class TargetTracker:
             velocity=(float(track.velocity[0]), float(track.velocity[1])),
             age=frame - track.first_frame + 1,
             missed=frame - track.last_frame,
-            history=_read_only(centres.copy()),
-            sizes=_read_only(sizes.copy()),
+            # Views of ``obs``, which is built for this snapshot alone: read-only, no copies.
+            history=_read_only(centres),
+            sizes=_read_only(sizes),
             frames=_read_only(frames),
             direction=direction,
             slope=slope,
             expansion_rate=rate,
-            times=_read_only(times.copy()) if self._timed else None,
+            times=_read_only(times) if self._timed else None,
         )
