@@ -34,6 +34,7 @@ from __future__ import annotations
 import math
 from dataclasses import dataclass
 
+import cv2
 import numpy as np
 from numpy.lib.stride_tricks import sliding_window_view
 
@@ -117,11 +118,20 @@ def match_projection(previous: np.ndarray, current: np.ndarray, search_range: in
 
 
 def _projections(gray: np.ndarray, cells: np.ndarray) -> list[tuple[np.ndarray, np.ndarray]]:
+    """Each cell's row and column means (formula 1), less their own mean."""
     curves = []
+    # A uint8 frame is averaged by cv2.reduce straight into float32 (no float copy of the frame,
+    # half the time at 1280x720); any other type by numpy in float32, as before.
+    as_bytes = gray.dtype == np.uint8
+    image = gray if as_bytes else gray.astype(np.float32)
     for x0, y0, x1, y1 in cells:
-        cell = gray[y0:y1, x0:x1]
-        rows = cell.mean(axis=1)
-        cols = cell.mean(axis=0)
+        cell = image[y0:y1, x0:x1]
+        if as_bytes:
+            rows = cv2.reduce(cell, 1, cv2.REDUCE_AVG, dtype=cv2.CV_32F).reshape(-1)
+            cols = cv2.reduce(cell, 0, cv2.REDUCE_AVG, dtype=cv2.CV_32F).reshape(-1)
+        else:
+            rows = cell.mean(axis=1)
+            cols = cell.mean(axis=0)
         curves.append((rows - rows.mean(), cols - cols.mean()))
     return curves
 
@@ -194,7 +204,7 @@ class GlobalMotionEstimator:
             self._shape = (height, width)
             self._previous = None
         cells = self._cells
-        current = _projections(gray.astype(np.float32), cells)
+        current = _projections(gray, cells)
         previous, self._previous = self._previous, current
         n = len(cells)
         if previous is None:
