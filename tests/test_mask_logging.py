@@ -37,16 +37,9 @@ def test_shrunk_mask_covers_every_foreground_pixel_and_nothing_else(shape: tuple
     assert (blob_cells == 255).sum() * k * k <= (40 + k) * (60 + k)
 
 
-def test_the_rrd_holds_the_shrunk_mask_and_its_scale(tmp_path: Path) -> None:
-    mask = np.zeros((720, 1280), bool)
-    mask[300:400, 600:700] = True
-    result = Foreground(
-        difference=np.zeros((720, 1280), np.uint8),
-        mask=mask,
-        boxes=np.array([[600.0, 300.0, 700.0, 400.0]]),
-        areas=np.array([10_000]),
-    )
-    path = tmp_path / "mask.rrd"
+def logged_mask(result: Foreground, path: Path) -> tuple[np.ndarray, np.ndarray]:
+    """``result`` drawn into a real .rrd at ``path`` and read back: the mask image as the viewer
+    decodes it, and the scale of its transform (x, y, z)."""
     rec = rr.RecordingStream("mask_test")
     rec.save(str(path))
     rec.set_time("frame", sequence=0)
@@ -56,6 +49,19 @@ def test_the_rrd_holds_the_shrunk_mask_and_its_scale(tmp_path: Path) -> None:
     blob = column(frame, "/v/foreground/mask", "blob").iloc[0]
     image = cv2.imdecode(np.frombuffer(bytes(blob[0]), np.uint8), cv2.IMREAD_GRAYSCALE)
     scale = np.asarray(column(frame, "/v/foreground/mask", "scale").iloc[0][0]).reshape(-1)
+    return image, scale
+
+
+def test_the_rrd_holds_the_shrunk_mask_and_its_scale(tmp_path: Path) -> None:
+    mask = np.zeros((720, 1280), bool)
+    mask[300:400, 600:700] = True
+    result = Foreground(
+        difference=np.zeros((720, 1280), np.uint8),
+        mask=mask,
+        boxes=np.array([[600.0, 300.0, 700.0, 400.0]]),
+        areas=np.array([10_000]),
+    )
+    image, scale = logged_mask(result, tmp_path / "mask.rrd")
     assert image.shape == (360, 640)
     assert list(scale) == [2.0, 2.0, 1.0]
     ys, xs = np.nonzero(image)

@@ -86,16 +86,7 @@ def test_accuracy_at_other_frame_sizes(size: tuple[int, int]) -> None:
     for name in SCENARIOS:
         for weather in ("sunny", "overcast", "foggy"):
             base = make_scenario(name, seed=HELD_OUT_SEEDS[0], n_frames=13, weather=weather)
-            k = width / base.camera.width
-            camera = replace(
-                base.camera,
-                width=width,
-                height=height,
-                fx=base.camera.fx * k,
-                fy=base.camera.fy * k,
-                cx=base.camera.cx * k,
-                cy=base.camera.cy * k,
-            )
+            camera = base.camera.with_size(width, height)
             for frame in synthesize(replace(base, camera=camera)):
                 if frame.index % 6:
                     continue

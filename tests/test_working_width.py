@@ -13,11 +13,9 @@ from pathlib import Path
 
 import cv2
 import numpy as np
-import rerun as rr
 
 from replay.frames import Frame
 from replay.readers import open_recording
-from replay.rerun_log import log_result
 from replay.runner import run_recording
 from replay.stacks.base import FrameContext
 from replay.stacks.looming.wiring import _foreground
@@ -25,6 +23,7 @@ from replay.variants import load_variant
 from stages.looming.lgmd import LGMD, LGMDParams
 from stages.looming.targets import ForegroundParams
 from tests.conftest import RECORDINGS, column, read_rrd, textured_image
+from tests.test_mask_logging import logged_mask
 
 DARK = 40
 
@@ -87,16 +86,7 @@ def test_working_width_leaves_narrower_frames_alone() -> None:
 def test_the_working_size_mask_lands_on_the_frame_and_gates_the_network(tmp_path: Path) -> None:
     frames = _pair(1280, 720, (400, 300, 560, 420), step=20)
     found = _found(ForegroundParams(reference_width=640, working_width=640), frames)
-    path = tmp_path / "mask.rrd"
-    rec = rr.RecordingStream("working_width_test")
-    rec.save(str(path))
-    rec.set_time("frame", sequence=1)
-    log_result(found, rec, "/v/foreground")
-    rec.disconnect()
-    frame = read_rrd(path, "/v/foreground/mask")
-    blob = column(frame, "/v/foreground/mask", "blob").iloc[0]
-    image = cv2.imdecode(np.frombuffer(bytes(blob[0]), np.uint8), cv2.IMREAD_GRAYSCALE)
-    scale = np.asarray(column(frame, "/v/foreground/mask", "scale").iloc[0][0]).reshape(-1)
+    image, scale = logged_mask(found, tmp_path / "mask.rrd")
     # Image size times scale is the frame: the viewer lays it over the camera pixel for pixel.
     assert (image.shape[1] * scale[0], image.shape[0] * scale[1]) == (1280.0, 720.0)
     # The LGMD of the full frame takes the smaller mask (resized to its own grid).
