@@ -186,26 +186,25 @@ def extract_foreground(
     )
 
 
-def _pairwise_gaps(a: np.ndarray, b: np.ndarray) -> np.ndarray:
-    """Formula 11 for every pair of rows of a (n, 4) and b (m, 4): an (n, m) array."""
+def _gap_axes(a: np.ndarray, b: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+    """Formula 11's horizontal and vertical gaps for every pair of rows of a (n, 4) and b (m, 4)."""
     a = a[:, None, :]
     b = b[None, :, :]
     gx = np.maximum(0.0, np.maximum(b[..., 0] - a[..., 2], a[..., 0] - b[..., 2]))
     gy = np.maximum(0.0, np.maximum(b[..., 1] - a[..., 3], a[..., 1] - b[..., 3]))
-    return np.hypot(gx, gy)
+    return gx, gy
+
+
+def _pairwise_gaps(a: np.ndarray, b: np.ndarray) -> np.ndarray:
+    """Formula 11 for every pair of rows of a (n, 4) and b (m, 4): an (n, m) array."""
+    return np.hypot(*_gap_axes(a, b))
 
 
 def _within(boxes: np.ndarray, sigma: float) -> np.ndarray:
     """(n, n) bool: is the formula-11 gap of each pair of boxes at most ``sigma``? Squared
-    distances against sigma squared, as ``_pairwise_gaps`` would give but without the roots."""
-    a = boxes[:, None, :]
-    b = boxes[None, :, :]
-    gx = np.maximum(np.maximum(b[..., 0] - a[..., 2], a[..., 0] - b[..., 2]), 0.0)
-    gy = np.maximum(np.maximum(b[..., 1] - a[..., 3], a[..., 1] - b[..., 3]), 0.0)
-    gx *= gx
-    gy *= gy
-    gx += gy
-    return gx <= sigma * sigma
+    distances against sigma squared: ``_pairwise_gaps`` without the roots."""
+    gx, gy = _gap_axes(boxes, boxes)
+    return gx * gx + gy * gy <= sigma * sigma
 
 
 def _connected_groups(near: np.ndarray) -> tuple[int, np.ndarray]:

@@ -34,13 +34,8 @@ from stages.looming.weather import WeatherClassifier, WeatherParams
 def stabilized_gray(ctx: FrameContext) -> np.ndarray:
     """The stabilised frame in grey, or the raw frame's when the variant does not stabilise."""
     stabilized: Stabilized | None = ctx.results.get("stabilization")
-    if stabilized is None:
-        return ctx.gray
-    if stabilized.frame.ndim == 2:
-        return stabilized.frame
-    if "stabilized_gray" not in ctx.cache:
-        ctx.cache["stabilized_gray"] = cv2.cvtColor(stabilized.frame, cv2.COLOR_BGR2GRAY)
-    return ctx.cache["stabilized_gray"]
+    # The stabilisation stage is fed the grey frame (below), so its frame is grey already.
+    return ctx.gray if stabilized is None else stabilized.frame
 
 
 # Frames a target must have been tracked for its cells to be left out of the global motion: the
