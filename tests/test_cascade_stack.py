@@ -16,7 +16,7 @@ import pytest
 
 from replay.stacks.cascade.wiring import BUNDLED_CASCADES
 from replay.synth import Scenario, VehicleSpec, synthesize
-from stages.cascade.distance import pinhole_distance
+from stages.cascade.distance import DistanceParams, estimate_distance, pinhole_distance
 from stages.cascade.metrics import iou_matrix, match_frame, summarise
 from stages.cascade.tracking import LKParams, LKTracker
 from tests.conftest import RECORDINGS, read_rrd, run_cli
@@ -70,16 +70,17 @@ def test_lk_track_resumes_on_a_detection() -> None:
     assert set(ids) == {1}
 
 
-@pytest.mark.parametrize("lateral", [0.0, 0.6])
+@pytest.mark.parametrize("lateral", [0.0, 0.6, -3.5, 3.5])
 def test_distance_within_10_percent_for_the_configured_size(lateral: float) -> None:
-    """Formulas 4-5 / 4-6 on the true boxes of cars of the configured 1.8 x 1.5 m, 8-45 m ahead in the
-    ego lane. (In the adjacent lane, 3.5 m off, the visible side face widens the box: up to 16 % short
-    within 10 m, measured with this test at lateral -3.5; the formula assumes a rear view.)"""
+    """Formulas 4-5 / 4-6 on the true boxes of cars of the configured 1.8 x 1.5 m, 8-45 m ahead, in
+    the ego lane and in the adjacent lanes (3.5 m off), where the visible side face widens the box:
+    the formulas' mean alone is 16 % short there within 10 m, and the side-face rule
+    (``estimate_distance``: Z = Z2 for a box over 10 % wider than a rear view) brings it back."""
     W, H = 1.8, 1.5
     car = VehicleSpec(1, size_m=(W, H, 4.5), gap_m=45.0, rel_speed_mps=-8.0, lateral_m=lateral)
     scenario = Scenario(name="dist", seed=1, n_frames=140, vehicles=(car,))
     cam = scenario.camera
-    errors = []
+    errors, mean_errors, side_faces = [], [], []
     for f in synthesize(scenario):
         if f.index % 5:
             continue
@@ -94,10 +95,16 @@ def test_distance_within_10_percent_for_the_configured_size(lateral: float) -> N
             or y1 >= cam.height - 1
         ):
             continue
-        Z1, Z2, Z = pinhole_distance(o.box_xyxy, W, H, cam.fx, cam.fy)
+        _, _, Z_mean = pinhole_distance(o.box_xyxy, W, H, cam.fx, cam.fy)
+        _, _, Z, side_face = estimate_distance(o.box_xyxy, W, H, cam.fx, cam.fy)
         errors.append(abs(Z - o.distance_m) / o.distance_m)
+        mean_errors.append(abs(Z_mean - o.distance_m) / o.distance_m)
+        side_faces.append(side_face)
+    print(f"lateral {lateral} m: worst {max(errors):.3f} (formulas' mean {max(mean_errors):.3f})")
     assert len(errors) >= 10
     assert max(errors) <= 0.10, f"worst {max(errors):.3f}"
+    if abs(lateral) < 1:  # a rear view: the thesis' mean, untouched
+        assert not any(side_faces) and errors == mean_errors
 
 
 def test_pinhole_formulas() -> None:
@@ -106,6 +113,15 @@ def test_pinhole_formulas() -> None:
     assert (Z1, Z2, Z) == pytest.approx((20.0, 20.0, 20.0))
     # The image at half the calibrated size: s = 0.5 reads the half-size box right.
     assert pinhole_distance((0, 0, 36, 30), 1.8, 1.5, 800.0, 800.0, s=0.5)[2] == pytest.approx(20.0)
+    # The same car with its side face in view, box 50 % wider: Z2 alone (20 m), not the mean.
+    assert estimate_distance((100, 100, 208, 160), 1.8, 1.5, 800.0, 800.0) == pytest.approx(
+        (800.0 * 1.8 / 108, 20.0, 20.0, True)
+    )
+    # At the 10 % tolerance the mean is kept; a cascade's square box never counts as a side face.
+    assert estimate_distance((100, 100, 179.2, 160), 1.8, 1.5, 800.0, 800.0)[3] is False
+    assert estimate_distance((100, 100, 160, 160), 1.8, 1.5, 800.0, 800.0)[3] is False
+    with pytest.raises(ValueError, match="aspect_tolerance"):
+        DistanceParams(aspect_tolerance=-0.1)
 
 
 def test_metrics_equal_hand_computed_values() -> None:

@@ -103,6 +103,7 @@ class DistanceStageParams:
     W_side: float = 4.5
     H_side: float = 1.5
     s: float = 1.0
+    aspect_tolerance: float = 0.10
 
 
 def _distance(params: DistanceStageParams, earlier: dict[str, Any]) -> StageRunner:
@@ -110,6 +111,7 @@ def _distance(params: DistanceStageParams, earlier: dict[str, Any]) -> StageRunn
         W={"rear": params.W_rear, "side": params.W_side},
         H={"rear": params.H_rear, "side": params.H_side},
         s=params.s,
+        aspect_tolerance=params.aspect_tolerance,
     )
 
     def run(ctx: FrameContext) -> DistanceResult:
