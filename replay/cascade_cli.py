@@ -27,7 +27,6 @@ import numpy as np
 from replay.errors import InputError
 
 COMMANDS = ("mine", "train-cascade")
-VEHICLE_CLASSES = {"car", "truck", "bus", "motorcycle"}
 
 
 def add_commands(commands: argparse._SubParsersAction) -> None:  # type: ignore[type-arg]
@@ -64,18 +63,10 @@ def run(args: argparse.Namespace) -> int:
     return _mine(args) if args.command == "mine" else _train(args)
 
 
-def _teacher_boxes(detector, image: np.ndarray, score: float) -> list:  # type: ignore[no-untyped-def]
-    det = detector.detect(image, None)
-    return [
-        tuple(float(v) for v in b)
-        for b, s, n in zip(det.boxes, det.scores, det.class_names, strict=True)
-        if s >= score and n in VEHICLE_CLASSES
-    ]
-
-
 def _mine(args: argparse.Namespace) -> int:
     from replay.readers import open_recording
     from replay.stacks.cascade.mining import Mined, mine_frames, write_mined
+    from replay.stacks.cascade.teacher import VEHICLE_CLASSES, teacher_boxes, teacher_detector
     from replay.stacks.cascade.wiring import CascadeStageParams, load_cascade, resolve_cascade
     from replay.variants import build_params, load_variant
 
@@ -105,8 +96,9 @@ def _mine(args: argparse.Namespace) -> int:
                 how = "ground truth"
             else:
                 if teacher is None:
-                    teacher = _load_teacher(args)
-                truth, hidden, how = _teacher_boxes(teacher, f.image, args.teacher_score), [], "teacher"
+                    teacher = teacher_detector(args.teacher, args.teacher_format, args.teacher_score)
+                truth, hidden = teacher_boxes(teacher, f.image, args.teacher_score, VEHICLE_CLASSES), []
+                how = "teacher"
             frames.append((gray, truth, hidden))
         for name, (clf, window, _) in cascades.items():
             # Rear-view truth is what the rear cascade should find; the side cascade is only told
@@ -125,26 +117,6 @@ def _mine(args: argparse.Namespace) -> int:
             f" -> {manifest}"
         )
     return 0
-
-
-def _load_teacher(args: argparse.Namespace):  # type: ignore[no-untyped-def]
-    from replay.models import load_detector
-    from stages.blindspot.detector import DetectorParams
-
-    fmt = args.teacher_format or ("yolox" if "yolox" in args.teacher else "fastestdet")
-    if fmt == "yolox":  # YOLOX-Nano: 416x416, BGR 0..255, letterbox padded with 114
-        params = DetectorParams(
-            model=args.teacher,
-            format="yolox",
-            input_width=416,
-            input_height=416,
-            pixel_scale=1.0,
-            pad_value=114.0,
-            score_threshold=args.teacher_score,
-        )
-    else:
-        params = DetectorParams(model=args.teacher, format=fmt, score_threshold=args.teacher_score)
-    return load_detector(params)
 
 
 def _window(text: str) -> tuple[int, int]:

@@ -7,6 +7,7 @@ with the vehicles masked) so it needs no dev-only data; windows are checked on t
 
 from __future__ import annotations
 
+from dataclasses import replace
 from pathlib import Path
 
 import cv2
@@ -17,7 +18,7 @@ from replay.readers import open_recording
 from replay.stacks.cascade import data
 from replay.stacks.cascade.wiring import BUNDLED_CASCADES
 from stages.cascade.haar import IntegralWindows, enumerate_features
-from stages.cascade.train import Background, TrainParams, train_cascade
+from stages.cascade.train import Background, TrainParams, _Bootstrapper, train_cascade
 from stages.cascade.xml import cascade_to_xml, read_cascade, write_cascade
 from tests.conftest import RECORDINGS
 
@@ -122,6 +123,38 @@ def test_cv2_and_the_trainer_accept_the_same_windows(tiny) -> None:  # type: ign
     again = read_cascade(path)
     assert np.array_equal(again.accept(IntegralWindows.from_crops(windows)), ours)
     assert cascade_to_xml(again) == path.read_text()
+
+
+def test_cv2_bootstrapping_finds_what_the_numpy_scan_finds(tiny) -> None:  # type: ignore[no-untyped-def]
+    """Negatives bootstrapped by cv2's scan (the trainer's fast path, ``bootstrap_with_cv2``) are
+    windows the cascade accepts, never a vehicle's, always the same, and the background acceptance it
+    measures is the numpy scan's: the two look at the same pyramid and differ only in cv2's step of 1
+    above scale 2, so the rates may differ by that share of the windows, not more (a quarter)."""
+    result, path, _ = tiny
+    _, backgrounds = _synthetic_training()
+    plain = [Background(b.gray) for b in backgrounds[::2]]
+    everything = {"max_windows_per_stage": 10**9, "max_neg_per_image": 10**6}
+    slow = replace(TrainParams(window=WINDOW, **everything), bootstrap_with_cv2=False)
+    fast = replace(slow, bootstrap_with_cv2=True)
+    _, rate_numpy = _Bootstrapper(plain, slow, np.random.default_rng(0)).collect(result.cascade, 10**9)
+    negatives, rate_cv2 = _Bootstrapper(plain, fast, np.random.default_rng(0)).collect(result.cascade, 10**9)
+    print(f"acceptance: numpy scan {rate_numpy:.3e}, cv2 scan {rate_cv2:.3e}, {len(negatives)} windows")
+    assert len(negatives) > 100
+    assert 0.75 <= rate_cv2 / rate_numpy <= 1 / 0.75
+    assert result.cascade.accept(IntegralWindows.from_crops(negatives)).all()
+    assert _cv2_accepts(cv2.CascadeClassifier(str(path)), negatives[:300]).all()
+    again, _ = _Bootstrapper(plain, fast, np.random.default_rng(0)).collect(result.cascade, 10**9)
+    assert np.array_equal(again, negatives)
+    # A window overlapping a vehicle box (IoU >= 0.2) is never taken: mark every window cv2 accepts
+    # in one image as a vehicle, and that image gives nothing.
+    gray = plain[0].gray
+    rects = cv2.CascadeClassifier(str(path)).detectMultiScale(gray, 1.25, 0, minSize=WINDOW)
+    assert len(rects)
+    vehicles = [(x, y, x + w, y + h) for x, y, w, h in np.asarray(rects, float)]
+    masked, _ = _Bootstrapper([Background(gray, vehicles)], fast, np.random.default_rng(0)).collect(
+        result.cascade, 10**9
+    )
+    assert len(masked) == 0
 
 
 SHIPPED = sorted(BUNDLED_CASCADES.glob("*.xml"))

@@ -36,6 +36,7 @@ import cv2
 import numpy as np
 
 from stages.cascade.haar import Cascade, HaarFeatures, IntegralWindows, Stage, enumerate_features
+from stages.cascade.metrics import iou_matrix
 
 
 @dataclass(frozen=True)
@@ -55,6 +56,10 @@ class TrainParams:
     scan_step: int = 2  # window step on each pyramid level, px (cv2's step below scale 2)
     max_windows_per_stage: int = 3_000_000  # background windows looked at per stage, at most
     max_neg_per_image: int = 5  # at most this many negatives from one pyramid level of one image
+    # Scan the backgrounds with cv2's own detectMultiScale (the cascade so far written as XML, no
+    # grouping) instead of our numpy evaluation: the same windows accepted, at C++ speed, so later
+    # stages can look at the 10^8 windows they need once the cascade passes 10^-5 of them.
+    bootstrap_with_cv2: bool = False
     seed: int = 0
 
     @property
@@ -172,6 +177,8 @@ class _Bootstrapper:
 
     def collect(self, cascade: Cascade, n_wanted: int) -> tuple[np.ndarray, float]:
         """Up to ``n_wanted`` accepted windows (N, H, W) and the acceptance rate over the windows seen."""
+        if self.params.bootstrap_with_cv2 and cascade.stages:
+            return self._collect_cv2(cascade, n_wanted)
         p = self.params
         W, H = p.window
         found: list[np.ndarray] = []
@@ -212,6 +219,77 @@ class _Bootstrapper:
             return np.zeros((0, H, W), np.uint8), rate
         arr = np.stack(found)
         return arr[self.rng.permutation(len(arr))[:n_wanted]], rate
+
+    def _collect_cv2(self, cascade: Cascade, n_wanted: int) -> tuple[np.ndarray, float]:
+        """``collect`` with cv2 scanning: each background through ``detectMultiScale`` at the pyramid
+        scale with no grouping (every accepted window), windows overlapping a vehicle dropped, each
+        cut from the image cv2 scanned and kept only if our evaluation accepts it too."""
+        from stages.cascade.xml import cascade_to_xml
+
+        p = self.params
+        W, H = p.window
+        storage = cv2.FileStorage(cascade_to_xml(cascade), cv2.FILE_STORAGE_READ | cv2.FILE_STORAGE_MEMORY)
+        classifier = cv2.CascadeClassifier()
+        classifier.read(storage.getFirstTopLevelNode())
+        found: list[np.ndarray] = []
+        n_found, n_seen = 0, 0
+        for bi in self.rng.permutation(len(self.backgrounds)):
+            bg = self.backgrounds[int(bi)]
+            h, w = bg.gray.shape
+            if w < W or h < H:
+                continue
+            n_seen += _windows_scanned(w, h, W, H, p.pyramid_scale)
+            rects = classifier.detectMultiScale(
+                bg.gray, scaleFactor=p.pyramid_scale, minNeighbors=0, minSize=(W, H)
+            )
+            rects = np.asarray(rects, np.float64).reshape(-1, 4)
+            if len(rects) == 0:
+                continue
+            # cv2 scans on threads: its order varies between runs; sort for determinism.
+            rects = rects[np.lexsort((rects[:, 2], rects[:, 0], rects[:, 1]))]
+            boxes = np.column_stack([rects[:, :2], rects[:, :2] + rects[:, 2:]])
+            if bg.avoid:
+                keep = iou_matrix(boxes, np.asarray(bg.avoid, np.float64)).max(axis=1) < 0.2
+                rects = rects[keep]
+            crops_by_scale: dict[float, list[np.ndarray]] = {}
+            for x, y, rw, _ in rects:
+                factor = rw / W
+                scaled = crops_by_scale.setdefault(round(factor, 3), [])
+                if len(scaled) >= p.max_neg_per_image * 4:
+                    continue
+                img = bg.gray
+                if factor > 1.0:
+                    size = (int(round(w / factor)), int(round(h / factor)))
+                    img = cv2.resize(bg.gray, size, interpolation=cv2.INTER_LINEAR)
+                cx, cy = int(round(x / factor)), int(round(y / factor))
+                crop = img[cy : cy + H, cx : cx + W]
+                if crop.shape == (H, W):
+                    scaled.append(crop.copy())
+            crops = [c for cs in crops_by_scale.values() for c in cs]
+            n_found += len(rects)
+            if crops:
+                stack = np.stack(crops)
+                stack = stack[cascade.accept(IntegralWindows.from_crops(stack))]
+                take = self.rng.permutation(len(stack))[: p.max_neg_per_image * 4]
+                found += list(stack[take])
+            if len(found) >= n_wanted or n_seen >= p.max_windows_per_stage:
+                break
+        rate = n_found / max(n_seen, 1)
+        if not found:
+            return np.zeros((0, H, W), np.uint8), rate
+        arr = np.stack(found)
+        return arr[self.rng.permutation(len(arr))[:n_wanted]], rate
+
+
+def _windows_scanned(w: int, h: int, W: int, H: int, scale: float) -> int:
+    """How many windows detectMultiScale looks at in a w x h image (step 2 up to scale 2, then 1)."""
+    n, s = 0, 1.0
+    while w / s >= W and h / s >= H:
+        sw, sh = int(round(w / s)), int(round(h / s))
+        step = 1 if s > 2 else 2
+        n += max(0, (sw - W) // step + 1) * max(0, (sh - H) // step + 1)
+        s *= scale
+    return n
 
 
 def train_cascade(
