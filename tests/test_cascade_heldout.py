@@ -134,18 +134,54 @@ def udacity_frames() -> list:
 
 
 def test_rear_cascades_on_synthetic_drives_and_real_labelled_frames(synthetic) -> None:  # type: ignore[no-untyped-def]
-    """Numbers for the README: the rear cascades on seed-0 synthetic drives and the hand-labelled
-    Udacity frames (min-neighbours 3)."""
+    """The rear cascades on whole frames: seed-0 synthetic drives and the hand-labelled Udacity
+    frames (min-neighbours 3). The thesis' claim holds there too: the active cascade makes fewer
+    false detections per frame (AFF) at a detection rate no more than 2 points lower."""
     ud = udacity_frames()
+    real = {}
     for mode in MODES:
         clf, window = load_cascade(BUNDLED_CASCADES / f"rear_{mode}.xml")
-        u = _frames_metrics(clf, window, ud)
+        real[mode] = u = _frames_metrics(clf, window, ud)
         s = synthetic[mode]
         print(
             f"rear {mode}: synthetic TDR {s.TDR:.3f} FPR {s.FPR:.3f} AFF {s.AFF:.2f}; "
             f"Udacity TDR {u.TDR:.3f} FPR {u.FPR:.3f} AFF {u.AFF:.2f}"
         )
         assert s.actual > 20 and u.actual == 8
+    for frames in (synthetic, real):
+        assert frames["active"].AFF < frames["passive"].AFF
+        assert frames["active"].TDR >= frames["passive"].TDR - 0.02
+
+
+def test_fewer_false_detections_on_held_out_real_clips() -> None:
+    """Whole real frames held out from training (dev-only clips c02 and nc03, every 4th frame): the
+    detections the teacher does not back, per frame, are the recorded ones, and the active cascades
+    make at most half as many as the passive ones."""
+    from replay.stacks.cascade.mining import mine_frames
+    from replay.stacks.cascade.road_frames import dev_clips_root, road_frames
+    from replay.stacks.cascade.teacher import teacher_detector
+    from scripts.train_cascades import CLIP_EVERY, HELD_OUT_CLIPS, TEACHER
+
+    root = dev_clips_root()
+    if not all((root / c).is_file() for c in (*HELD_OUT_CLIPS, TEACHER)):
+        pytest.skip("dev-only clips or teacher absent")
+    held = road_frames([root / c for c in HELD_OUT_CLIPS], teacher_detector(root / TEACHER), every=CLIP_EVERY)
+    report = json.loads(REPORT.read_text())["cascades"]
+    for kind in KINDS:
+        per_frame = {}
+        for mode in MODES:
+            clf, window = load_cascade(BUNDLED_CASCADES / f"{kind}_{mode}.xml")
+            unbacked = mine_frames(
+                clf, window, ((r.gray, [], r.masked) for r in held), max_fp_per_frame=10**6
+            )
+            per_frame[mode] = len(unbacked.false_positives) / len(held)
+            assert per_frame[mode] == pytest.approx(
+                report[kind][mode]["held_out_clips"]["unbacked_per_frame"]
+            )
+        print(
+            f"{kind}: {per_frame['passive']:.2f} -> {per_frame['active']:.2f} unbacked detections per frame"
+        )
+        assert per_frame["active"] <= 0.5 * per_frame["passive"]
 
 
 @needs_data

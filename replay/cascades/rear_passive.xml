@@ -7,1618 +7,1785 @@
   <width>20</width>
   <stageParams>
     <boostType>GAB</boostType>
-    <minHitRate>0.9940618715824571</minHitRate>
-    <maxFalseAlarm>0.5810481772840163</maxFalseAlarm>
+    <minHitRate>0.9958395981042191</minHitRate>
+    <maxFalseAlarm>0.6838305520458344</maxFalseAlarm>
     <weightTrimRate>1.</weightTrimRate>
     <maxDepth>1</maxDepth>
-    <maxWeakCount>45</maxWeakCount>
+    <maxWeakCount>34</maxWeakCount>
   </stageParams>
   <featureParams>
     <maxCatCount>0</maxCatCount>
     <featSize>1</featSize>
     <mode>ALL</mode>
   </featureParams>
-  <stageNum>14</stageNum>
+  <stageNum>20</stageNum>
   <stages>
     <!-- stage 0 -->
     <_>
-      <maxWeakCount>10</maxWeakCount>
-      <stageThreshold>-1.1698875427246094</stageThreshold>
+      <maxWeakCount>7</maxWeakCount>
+      <stageThreshold>-1.0810072422027588</stageThreshold>
       <weakClassifiers>
         <_>
-          <internalNodes>0 -1 73 -0.06196548417210579</internalNodes>
-          <leafValues>0.3914901912212372 -0.7020442485809326</leafValues>
+          <internalNodes>0 -1 81 -0.0583980530500412</internalNodes>
+          <leafValues>0.37513279914855957 -0.70904940366745</leafValues>
         </_>
         <_>
-          <internalNodes>0 -1 17 -0.006514919921755791</internalNodes>
-          <leafValues>0.5910728573799133 -0.30861490964889526</leafValues>
+          <internalNodes>0 -1 75 0.0032082656398415565</internalNodes>
+          <leafValues>-0.3522571623325348 0.48107579350471497</leafValues>
         </_>
         <_>
-          <internalNodes>0 -1 68 0.0055550578981637955</internalNodes>
-          <leafValues>-0.27274954319000244 0.5505543947219849</leafValues>
+          <internalNodes>0 -1 18 -0.007600882556289434</internalNodes>
+          <leafValues>0.5699374675750732 -0.24460050463676453</leafValues>
         </_>
         <_>
-          <internalNodes>0 -1 23 0.022501762956380844</internalNodes>
-          <leafValues>-0.14958398044109344 0.7097479104995728</leafValues>
+          <internalNodes>0 -1 22 0.018760651350021362</internalNodes>
+          <leafValues>-0.16732491552829742 0.6428770422935486</leafValues>
         </_>
         <_>
-          <internalNodes>0 -1 185 -0.015173332765698433</internalNodes>
-          <leafValues>0.5530447959899902 -0.15702174603939056</leafValues>
+          <internalNodes>0 -1 190 -0.01611684449017048</internalNodes>
+          <leafValues>0.6172026991844177 -0.16210995614528656</leafValues>
         </_>
         <_>
-          <internalNodes>0 -1 79 0.0004345333145465702</internalNodes>
-          <leafValues>0.13186953961849213 -0.7864786982536316</leafValues>
+          <internalNodes>0 -1 110 0.0014829185092821717</internalNodes>
+          <leafValues>0.13028299808502197 -0.831352174282074</leafValues>
         </_>
         <_>
-          <internalNodes>0 -1 190 -0.01243407279253006</internalNodes>
-          <leafValues>0.5259469747543335 -0.21623025834560394</leafValues>
-        </_>
-        <_>
-          <internalNodes>0 -1 100 -0.005003500729799271</internalNodes>
-          <leafValues>0.5451477766036987 -0.1679341048002243</leafValues>
-        </_>
-        <_>
-          <internalNodes>0 -1 86 -0.0026192585937678814</internalNodes>
-          <leafValues>0.5390093922615051 -0.15891723334789276</leafValues>
-        </_>
-        <_>
-          <internalNodes>0 -1 64 0.07668660581111908</internalNodes>
-          <leafValues>0.1361081302165985 -0.7050468325614929</leafValues>
+          <internalNodes>0 -1 102 -0.003282301826402545</internalNodes>
+          <leafValues>0.42405176162719727 -0.21903511881828308</leafValues>
         </_>
       </weakClassifiers>
     </_>
     <!-- stage 1 -->
     <_>
-      <maxWeakCount>12</maxWeakCount>
-      <stageThreshold>-1.4381232261657715</stageThreshold>
+      <maxWeakCount>10</maxWeakCount>
+      <stageThreshold>-1.013368844985962</stageThreshold>
       <weakClassifiers>
         <_>
-          <internalNodes>0 -1 116 -0.010236091911792755</internalNodes>
-          <leafValues>0.6009244322776794 -0.2422836869955063</leafValues>
+          <internalNodes>0 -1 54 -0.0071047344245016575</internalNodes>
+          <leafValues>0.27360260486602783 -0.6253955364227295</leafValues>
         </_>
         <_>
-          <internalNodes>0 -1 50 -0.00750639196485281</internalNodes>
-          <leafValues>0.2430620640516281 -0.5619667768478394</leafValues>
+          <internalNodes>0 -1 198 -0.01469818688929081</internalNodes>
+          <leafValues>0.5749076008796692 -0.2285429835319519</leafValues>
         </_>
         <_>
-          <internalNodes>0 -1 118 -0.01759766787290573</internalNodes>
-          <leafValues>0.6568447947502136 -0.202081099152565</leafValues>
+          <internalNodes>0 -1 164 -0.022804686799645424</internalNodes>
+          <leafValues>0.3518112301826477 -0.3541454076766968</leafValues>
         </_>
         <_>
-          <internalNodes>0 -1 192 -0.010361459106206894</internalNodes>
-          <leafValues>0.5197843313217163 -0.2235444039106369</leafValues>
+          <internalNodes>0 -1 23 -0.01987035945057869</internalNodes>
+          <leafValues>0.5600686073303223 -0.18719691038131714</leafValues>
         </_>
         <_>
-          <internalNodes>0 -1 175 -0.015200539492070675</internalNodes>
-          <leafValues>0.26098036766052246 -0.3990112543106079</leafValues>
+          <internalNodes>0 -1 186 -0.016957227140665054</internalNodes>
+          <leafValues>0.6275217533111572 -0.14421463012695312</leafValues>
         </_>
         <_>
-          <internalNodes>0 -1 141 0.0002134715614374727</internalNodes>
-          <leafValues>0.21741674840450287 -0.40839624404907227</leafValues>
+          <internalNodes>0 -1 195 -0.016385801136493683</internalNodes>
+          <leafValues>0.598538339138031 -0.1486090123653412</leafValues>
         </_>
         <_>
-          <internalNodes>0 -1 79 -0.00046205439139157534</internalNodes>
-          <leafValues>-0.7072112560272217 0.11526881158351898</leafValues>
+          <internalNodes>0 -1 165 -0.010807485319674015</internalNodes>
+          <leafValues>0.5926828980445862 -0.1555442065000534</leafValues>
         </_>
         <_>
-          <internalNodes>0 -1 190 0.030682150274515152</internalNodes>
-          <leafValues>-0.12855513393878937 0.7664135694503784</leafValues>
+          <internalNodes>0 -1 165 0.0109716160222888</internalNodes>
+          <leafValues>-0.16988976299762726 0.6313078999519348</leafValues>
         </_>
         <_>
-          <internalNodes>0 -1 190 -0.018767256289720535</internalNodes>
-          <leafValues>0.49521762132644653 -0.13860872387886047</leafValues>
+          <internalNodes>0 -1 110 -0.0011318870820105076</internalNodes>
+          <leafValues>-0.6246630549430847 0.16392236948013306</leafValues>
         </_>
         <_>
-          <internalNodes>0 -1 129 -0.01606215164065361</internalNodes>
-          <leafValues>0.45034125447273254 -0.1687154322862625</leafValues>
-        </_>
-        <_>
-          <internalNodes>0 -1 71 -0.04899176210165024</internalNodes>
-          <leafValues>0.2285449504852295 -0.4180806279182434</leafValues>
-        </_>
-        <_>
-          <internalNodes>0 -1 119 -0.0169566310942173</internalNodes>
-          <leafValues>0.523650586605072 -0.18106622993946075</leafValues>
+          <internalNodes>0 -1 110 0.0009168937685899436</internalNodes>
+          <leafValues>0.13029058277606964 -0.7127692103385925</leafValues>
         </_>
       </weakClassifiers>
     </_>
     <!-- stage 2 -->
     <_>
-      <maxWeakCount>15</maxWeakCount>
-      <stageThreshold>-1.2791081666946411</stageThreshold>
+      <maxWeakCount>12</maxWeakCount>
+      <stageThreshold>-1.4509382247924805</stageThreshold>
       <weakClassifiers>
         <_>
-          <internalNodes>0 -1 60 0.001830847468227148</internalNodes>
-          <leafValues>-0.29439252614974976 0.39130550622940063</leafValues>
+          <internalNodes>0 -1 65 0.004028224851936102</internalNodes>
+          <leafValues>-0.25528836250305176 0.46653518080711365</leafValues>
         </_>
         <_>
-          <internalNodes>0 -1 120 -0.022570990025997162</internalNodes>
-          <leafValues>0.5572292804718018 -0.18583758175373077</leafValues>
+          <internalNodes>0 -1 64 -0.021002918481826782</internalNodes>
+          <leafValues>0.23473593592643738 -0.49785369634628296</leafValues>
         </_>
         <_>
-          <internalNodes>0 -1 69 0.022309552878141403</internalNodes>
-          <leafValues>0.1582757830619812 -0.6833697557449341</leafValues>
+          <internalNodes>0 -1 21 0.01077920664101839</internalNodes>
+          <leafValues>-0.23396669328212738 0.5110546350479126</leafValues>
         </_>
         <_>
-          <internalNodes>0 -1 116 -0.005515166558325291</internalNodes>
-          <leafValues>0.34238922595977783 -0.29443442821502686</leafValues>
+          <internalNodes>0 -1 136 0.0021437429822981358</internalNodes>
+          <leafValues>0.18247409164905548 -0.5375701189041138</leafValues>
         </_>
         <_>
-          <internalNodes>0 -1 185 -0.020746661350131035</internalNodes>
-          <leafValues>0.5514553785324097 -0.16502217948436737</leafValues>
+          <internalNodes>0 -1 115 -0.00999112706631422</internalNodes>
+          <leafValues>0.4536772668361664 -0.21792976558208466</leafValues>
         </_>
         <_>
-          <internalNodes>0 -1 54 -0.014666382223367691</internalNodes>
-          <leafValues>0.19374169409275055 -0.478853315114975</leafValues>
+          <internalNodes>0 -1 131 0.003230291185900569</internalNodes>
+          <leafValues>0.13121789693832397 -0.6804871559143066</leafValues>
         </_>
         <_>
-          <internalNodes>0 -1 30 -0.010443862527608871</internalNodes>
-          <leafValues>0.48194822669029236 -0.19691960513591766</leafValues>
+          <internalNodes>0 -1 66 0.01112575177103281</internalNodes>
+          <leafValues>-0.262565940618515 0.35907959938049316</leafValues>
         </_>
         <_>
-          <internalNodes>0 -1 185 0.012358186766505241</internalNodes>
-          <leafValues>-0.158738911151886 0.5666791796684265</leafValues>
+          <internalNodes>0 -1 51 -0.010879216715693474</internalNodes>
+          <leafValues>0.20630179345607758 -0.3934013843536377</leafValues>
         </_>
         <_>
-          <internalNodes>0 -1 12 0.0005269061075523496</internalNodes>
-          <leafValues>0.16311299800872803 -0.5162918567657471</leafValues>
+          <internalNodes>0 -1 57 -0.007510022260248661</internalNodes>
+          <leafValues>0.6134255528450012 -0.1523439586162567</leafValues>
         </_>
         <_>
-          <internalNodes>0 -1 32 0.017661552876234055</internalNodes>
-          <leafValues>-0.14853158593177795 0.5228821039199829</leafValues>
+          <internalNodes>0 -1 173 -0.01563437469303608</internalNodes>
+          <leafValues>0.6041601896286011 -0.16246700286865234</leafValues>
         </_>
         <_>
-          <internalNodes>0 -1 109 0.0009818468242883682</internalNodes>
-          <leafValues>0.11179240792989731 -0.6768444180488586</leafValues>
+          <internalNodes>0 -1 195 -0.013229211792349815</internalNodes>
+          <leafValues>0.4486340582370758 -0.16002057492733002</leafValues>
         </_>
         <_>
-          <internalNodes>0 -1 100 -0.004113654140383005</internalNodes>
-          <leafValues>0.3784850835800171 -0.18383879959583282</leafValues>
-        </_>
-        <_>
-          <internalNodes>0 -1 59 -0.004545293748378754</internalNodes>
-          <leafValues>0.11812520772218704 -0.5730555653572083</leafValues>
-        </_>
-        <_>
-          <internalNodes>0 -1 157 0.00917727593332529</internalNodes>
-          <leafValues>-0.145001620054245 0.4680691063404083</leafValues>
-        </_>
-        <_>
-          <internalNodes>0 -1 169 -0.010688450187444687</internalNodes>
-          <leafValues>0.5012919902801514 -0.1913776993751526</leafValues>
+          <internalNodes>0 -1 96 -0.0031949293334037066</internalNodes>
+          <leafValues>0.5032711029052734 -0.1506163626909256</leafValues>
         </_>
       </weakClassifiers>
     </_>
     <!-- stage 3 -->
     <_>
-      <maxWeakCount>15</maxWeakCount>
-      <stageThreshold>-1.103869915008545</stageThreshold>
+      <maxWeakCount>14</maxWeakCount>
+      <stageThreshold>-1.532497525215149</stageThreshold>
       <weakClassifiers>
         <_>
-          <internalNodes>0 -1 117 -0.007929837331175804</internalNodes>
-          <leafValues>0.450713574886322 -0.2409219741821289</leafValues>
+          <internalNodes>0 -1 59 -0.0070136007852852345</internalNodes>
+          <leafValues>0.19545580446720123 -0.6268932819366455</leafValues>
         </_>
         <_>
-          <internalNodes>0 -1 192 -0.01712667942047119</internalNodes>
-          <leafValues>0.5268211364746094 -0.1742786318063736</leafValues>
+          <internalNodes>0 -1 196 -0.014111950993537903</internalNodes>
+          <leafValues>0.5175913572311401 -0.2559422552585602</leafValues>
         </_>
         <_>
-          <internalNodes>0 -1 118 -0.007822944782674313</internalNodes>
-          <leafValues>0.3733929395675659 -0.211007222533226</leafValues>
+          <internalNodes>0 -1 196 0.010750647634267807</internalNodes>
+          <leafValues>-0.14969953894615173 0.5376668572425842</leafValues>
         </_>
         <_>
-          <internalNodes>0 -1 132 0.0010883068898692727</internalNodes>
-          <leafValues>0.17185130715370178 -0.4636966288089752</leafValues>
+          <internalNodes>0 -1 79 -0.03406994044780731</internalNodes>
+          <leafValues>0.16663463413715363 -0.5393429398536682</leafValues>
         </_>
         <_>
-          <internalNodes>0 -1 45 0.0023177359253168106</internalNodes>
-          <leafValues>-0.23497933149337769 0.3333125412464142</leafValues>
+          <internalNodes>0 -1 168 0.016530998051166534</internalNodes>
+          <leafValues>-0.1304064840078354 0.6393348574638367</leafValues>
         </_>
         <_>
-          <internalNodes>0 -1 58 -0.0051985979080200195</internalNodes>
-          <leafValues>0.18179602921009064 -0.43083861470222473</leafValues>
+          <internalNodes>0 -1 126 -0.012669773772358894</internalNodes>
+          <leafValues>0.39863601326942444 -0.17861968278884888</leafValues>
         </_>
         <_>
-          <internalNodes>0 -1 85 -0.002215074608102441</internalNodes>
-          <leafValues>0.4682847559452057 -0.16188576817512512</leafValues>
+          <internalNodes>0 -1 168 -0.012095529586076736</internalNodes>
+          <leafValues>0.45949432253837585 -0.152216374874115</leafValues>
         </_>
         <_>
-          <internalNodes>0 -1 172 -0.016910988837480545</internalNodes>
-          <leafValues>0.46317020058631897 -0.1327228844165802</leafValues>
+          <internalNodes>0 -1 2 -0.00040504528442397714</internalNodes>
+          <leafValues>-0.7463886141777039 0.10890750586986542</leafValues>
         </_>
         <_>
-          <internalNodes>0 -1 160 0.016285788267850876</internalNodes>
-          <leafValues>-0.13364100456237793 0.5901559591293335</leafValues>
+          <internalNodes>0 -1 2 0.00028506742091849446</internalNodes>
+          <leafValues>0.13438424468040466 -0.5790884494781494</leafValues>
         </_>
         <_>
-          <internalNodes>0 -1 109 -0.0016863560304045677</internalNodes>
-          <leafValues>-0.6220242977142334 0.10684551298618317</leafValues>
+          <internalNodes>0 -1 75 0.01046660915017128</internalNodes>
+          <leafValues>-0.20187674462795258 0.41384458541870117</leafValues>
         </_>
         <_>
-          <internalNodes>0 -1 141 -0.0018753984477370977</internalNodes>
-          <leafValues>0.2532840669155121 -0.28260305523872375</leafValues>
+          <internalNodes>0 -1 192 -0.009287143126130104</internalNodes>
+          <leafValues>0.3973841667175293 -0.17746330797672272</leafValues>
         </_>
         <_>
-          <internalNodes>0 -1 142 -0.055403511971235275</internalNodes>
-          <leafValues>0.37084391713142395 -0.16108839213848114</leafValues>
+          <internalNodes>0 -1 179 -0.016040775924921036</internalNodes>
+          <leafValues>0.5485815405845642 -0.13497404754161835</leafValues>
         </_>
         <_>
-          <internalNodes>0 -1 65 -0.03396708145737648</internalNodes>
-          <leafValues>0.13775429129600525 -0.5130231976509094</leafValues>
+          <internalNodes>0 -1 0 -0.00042629550443962216</internalNodes>
+          <leafValues>-0.5675004124641418 0.1315673142671585</leafValues>
         </_>
         <_>
-          <internalNodes>0 -1 57 -0.0026479256339371204</internalNodes>
-          <leafValues>0.38950836658477783 -0.18850605189800262</leafValues>
-        </_>
-        <_>
-          <internalNodes>0 -1 190 -0.011240726336836815</internalNodes>
-          <leafValues>0.4109184741973877 -0.22087936103343964</leafValues>
+          <internalNodes>0 -1 93 -0.0015672341687604785</internalNodes>
+          <leafValues>0.36515966057777405 -0.1891808658838272</leafValues>
         </_>
       </weakClassifiers>
     </_>
     <!-- stage 4 -->
     <_>
-      <maxWeakCount>20</maxWeakCount>
-      <stageThreshold>-1.2822431325912476</stageThreshold>
+      <maxWeakCount>13</maxWeakCount>
+      <stageThreshold>-1.3338797092437744</stageThreshold>
       <weakClassifiers>
         <_>
-          <internalNodes>0 -1 22 0.015356204472482204</internalNodes>
-          <leafValues>-0.19453564286231995 0.5304123163223267</leafValues>
+          <internalNodes>0 -1 115 -0.0074706776067614555</internalNodes>
+          <leafValues>0.5066629648208618 -0.27282246947288513</leafValues>
         </_>
         <_>
-          <internalNodes>0 -1 18 -0.01479336991906166</internalNodes>
-          <leafValues>0.5669729709625244 -0.1379426121711731</leafValues>
+          <internalNodes>0 -1 119 -0.012172605842351913</internalNodes>
+          <leafValues>0.4782649278640747 -0.22188344597816467</leafValues>
         </_>
         <_>
-          <internalNodes>0 -1 192 -0.010650880634784698</internalNodes>
-          <leafValues>0.3831448256969452 -0.1976943165063858</leafValues>
+          <internalNodes>0 -1 65 0.0018005247693508863</internalNodes>
+          <leafValues>-0.27982407808303833 0.3457002341747284</leafValues>
         </_>
         <_>
-          <internalNodes>0 -1 3 0.0005332991713657975</internalNodes>
-          <leafValues>0.09923107922077179 -0.8044416904449463</leafValues>
+          <internalNodes>0 -1 2 -0.00018062943127006292</internalNodes>
+          <leafValues>-0.5287334322929382 0.15391908586025238</leafValues>
         </_>
         <_>
-          <internalNodes>0 -1 187 -0.028820518404245377</internalNodes>
-          <leafValues>0.5597251653671265 -0.13821165263652802</leafValues>
+          <internalNodes>0 -1 223 -0.11078472435474396</internalNodes>
+          <leafValues>-0.834133505821228 0.09368281811475754</leafValues>
         </_>
         <_>
-          <internalNodes>0 -1 3 -0.0002554035745561123</internalNodes>
-          <leafValues>-0.5816893577575684 0.12445537745952606</leafValues>
+          <internalNodes>0 -1 196 -0.031841691583395004</internalNodes>
+          <leafValues>0.6173627972602844 -0.14113764464855194</leafValues>
         </_>
         <_>
-          <internalNodes>0 -1 154 -0.010377548635005951</internalNodes>
-          <leafValues>0.17931900918483734 -0.3654034733772278</leafValues>
+          <internalNodes>0 -1 45 -0.000491882034111768</internalNodes>
+          <leafValues>0.16283376514911652 -0.5287469625473022</leafValues>
         </_>
         <_>
-          <internalNodes>0 -1 86 -0.0034106350503861904</internalNodes>
-          <leafValues>0.5009490847587585 -0.14373435080051422</leafValues>
+          <internalNodes>0 -1 190 -0.019970018416643143</internalNodes>
+          <leafValues>0.5085411667823792 -0.18404945731163025</leafValues>
         </_>
         <_>
-          <internalNodes>0 -1 172 -0.01965569704771042</internalNodes>
-          <leafValues>0.5090569257736206 -0.13323858380317688</leafValues>
+          <internalNodes>0 -1 148 -0.00283605232834816</internalNodes>
+          <leafValues>0.3652594983577728 -0.19534294307231903</leafValues>
         </_>
         <_>
-          <internalNodes>0 -1 183 0.022504493594169617</internalNodes>
-          <leafValues>-0.12154746800661087 0.521425187587738</leafValues>
+          <internalNodes>0 -1 44 -0.003067987272515893</internalNodes>
+          <leafValues>0.3481124937534332 -0.20740477740764618</leafValues>
         </_>
         <_>
-          <internalNodes>0 -1 86 0.004116484895348549</internalNodes>
-          <leafValues>-0.11019256711006165 0.5390042066574097</leafValues>
+          <internalNodes>0 -1 207 -0.006605826318264008</internalNodes>
+          <leafValues>0.45567449927330017 -0.1541895568370819</leafValues>
         </_>
         <_>
-          <internalNodes>0 -1 26 0.0012472965754568577</internalNodes>
-          <leafValues>0.11035812646150589 -0.5348290205001831</leafValues>
+          <internalNodes>0 -1 13 0.0004959653597325087</internalNodes>
+          <leafValues>0.15313923358917236 -0.5219654440879822</leafValues>
         </_>
         <_>
-          <internalNodes>0 -1 104 0.0033399921376258135</internalNodes>
-          <leafValues>-0.15217456221580505 0.4107871353626251</leafValues>
-        </_>
-        <_>
-          <internalNodes>0 -1 170 -0.0070139942690730095</internalNodes>
-          <leafValues>0.3765318989753723 -0.14394620060920715</leafValues>
-        </_>
-        <_>
-          <internalNodes>0 -1 16 -0.0043869917280972</internalNodes>
-          <leafValues>-0.4958995282649994 0.11081992089748383</leafValues>
-        </_>
-        <_>
-          <internalNodes>0 -1 168 -0.011616278439760208</internalNodes>
-          <leafValues>0.3989408314228058 -0.13323114812374115</leafValues>
-        </_>
-        <_>
-          <internalNodes>0 -1 185 0.02620210498571396</internalNodes>
-          <leafValues>-0.1170400008559227 0.6084251999855042</leafValues>
-        </_>
-        <_>
-          <internalNodes>0 -1 2 0.00019581147353164852</internalNodes>
-          <leafValues>0.13658064603805542 -0.49364984035491943</leafValues>
-        </_>
-        <_>
-          <internalNodes>0 -1 136 -0.029436491429805756</internalNodes>
-          <leafValues>0.37244126200675964 -0.17901511490345</leafValues>
-        </_>
-        <_>
-          <internalNodes>0 -1 92 -0.003992447163909674</internalNodes>
-          <leafValues>0.4174959063529968 -0.12135663628578186</leafValues>
+          <internalNodes>0 -1 173 -0.010211698710918427</internalNodes>
+          <leafValues>0.39189058542251587 -0.17555966973304749</leafValues>
         </_>
       </weakClassifiers>
     </_>
     <!-- stage 5 -->
     <_>
-      <maxWeakCount>19</maxWeakCount>
-      <stageThreshold>-1.0545789003372192</stageThreshold>
+      <maxWeakCount>11</maxWeakCount>
+      <stageThreshold>-1.0670617818832397</stageThreshold>
       <weakClassifiers>
         <_>
-          <internalNodes>0 -1 130 -0.015354485251009464</internalNodes>
-          <leafValues>0.3632398545742035 -0.22868113219738007</leafValues>
+          <internalNodes>0 -1 116 -0.00971690472215414</internalNodes>
+          <leafValues>0.4529709219932556 -0.24106357991695404</leafValues>
         </_>
         <_>
-          <internalNodes>0 -1 203 0.01008449587970972</internalNodes>
-          <leafValues>-0.13795378804206848 0.5017955303192139</leafValues>
+          <internalNodes>0 -1 196 -0.02634677104651928</internalNodes>
+          <leafValues>0.6593043804168701 -0.14019927382469177</leafValues>
         </_>
         <_>
-          <internalNodes>0 -1 186 -0.01937573403120041</internalNodes>
-          <leafValues>0.5135396122932434 -0.12148796766996384</leafValues>
+          <internalNodes>0 -1 138 -0.06874215602874756</internalNodes>
+          <leafValues>0.43502312898635864 -0.18944133818149567</leafValues>
         </_>
         <_>
-          <internalNodes>0 -1 186 0.026992104947566986</internalNodes>
-          <leafValues>-0.11137674003839493 0.5655521750450134</leafValues>
+          <internalNodes>0 -1 74 0.03350397199392319</internalNodes>
+          <leafValues>0.12679272890090942 -0.6730578541755676</leafValues>
         </_>
         <_>
-          <internalNodes>0 -1 11 -0.0010128635913133621</internalNodes>
-          <leafValues>-0.6119122505187988 0.11391802132129669</leafValues>
+          <internalNodes>0 -1 199 -0.01717032492160797</internalNodes>
+          <leafValues>0.4901394546031952 -0.17935842275619507</leafValues>
         </_>
         <_>
-          <internalNodes>0 -1 68 0.005864750128239393</internalNodes>
-          <leafValues>-0.2259541153907776 0.29984259605407715</leafValues>
+          <internalNodes>0 -1 186 -0.01321324147284031</internalNodes>
+          <leafValues>0.48754698038101196 -0.15436047315597534</leafValues>
         </_>
         <_>
-          <internalNodes>0 -1 185 -0.0349162220954895</internalNodes>
-          <leafValues>0.6512786746025085 -0.09936213493347168</leafValues>
+          <internalNodes>0 -1 190 -0.011682313866913319</internalNodes>
+          <leafValues>0.4083198606967926 -0.18457475304603577</leafValues>
         </_>
         <_>
-          <internalNodes>0 -1 185 0.0141071118414402</internalNodes>
-          <leafValues>-0.12738604843616486 0.44762471318244934</leafValues>
+          <internalNodes>0 -1 198 -0.009114215150475502</internalNodes>
+          <leafValues>0.3960230052471161 -0.22814102470874786</leafValues>
         </_>
         <_>
-          <internalNodes>0 -1 52 -0.0026931832544505596</internalNodes>
-          <leafValues>0.13818101584911346 -0.46076077222824097</leafValues>
+          <internalNodes>0 -1 72 -0.02024141326546669</internalNodes>
+          <leafValues>0.2141048163175583 -0.41818997263908386</leafValues>
         </_>
         <_>
-          <internalNodes>0 -1 86 -0.0030119791626930237</internalNodes>
-          <leafValues>0.43180617690086365 -0.15410980582237244</leafValues>
+          <internalNodes>0 -1 1 0.0001821526966523379</internalNodes>
+          <leafValues>0.14460419118404388 -0.5128796696662903</leafValues>
         </_>
         <_>
-          <internalNodes>0 -1 10 -0.0013140712399035692</internalNodes>
-          <leafValues>-0.6441612839698792 0.08605444431304932</leafValues>
-        </_>
-        <_>
-          <internalNodes>0 -1 93 -0.0036858487874269485</internalNodes>
-          <leafValues>0.40549933910369873 -0.14431968331336975</leafValues>
-        </_>
-        <_>
-          <internalNodes>0 -1 82 0.00251408782787621</internalNodes>
-          <leafValues>-0.1356150507926941 0.48123443126678467</leafValues>
-        </_>
-        <_>
-          <internalNodes>0 -1 218 -0.06925496459007263</internalNodes>
-          <leafValues>-0.6250723600387573 0.0918237492442131</leafValues>
-        </_>
-        <_>
-          <internalNodes>0 -1 157 0.013423137366771698</internalNodes>
-          <leafValues>-0.11624154448509216 0.4397180378437042</leafValues>
-        </_>
-        <_>
-          <internalNodes>0 -1 157 -0.003745629219338298</internalNodes>
-          <leafValues>0.30126339197158813 -0.18177752196788788</leafValues>
-        </_>
-        <_>
-          <internalNodes>0 -1 84 -0.0024390630424022675</internalNodes>
-          <leafValues>0.3971320688724518 -0.11413462460041046</leafValues>
-        </_>
-        <_>
-          <internalNodes>0 -1 3 0.0004826418007723987</internalNodes>
-          <leafValues>0.07358995825052261 -0.6819775700569153</leafValues>
-        </_>
-        <_>
-          <internalNodes>0 -1 3 -0.0004087184206582606</internalNodes>
-          <leafValues>-0.7577652335166931 0.061641570180654526</leafValues>
+          <internalNodes>0 -1 105 -0.006276623345911503</internalNodes>
+          <leafValues>0.47341981530189514 -0.17083542048931122</leafValues>
         </_>
       </weakClassifiers>
     </_>
     <!-- stage 6 -->
     <_>
-      <maxWeakCount>24</maxWeakCount>
-      <stageThreshold>-1.2686394453048706</stageThreshold>
+      <maxWeakCount>17</maxWeakCount>
+      <stageThreshold>-1.1486998796463013</stageThreshold>
       <weakClassifiers>
         <_>
-          <internalNodes>0 -1 17 -0.011596277356147766</internalNodes>
-          <leafValues>0.42159780859947205 -0.1697053164243698</leafValues>
+          <internalNodes>0 -1 103 -0.006315721198916435</internalNodes>
+          <leafValues>0.5987311601638794 -0.16011786460876465</leafValues>
         </_>
         <_>
-          <internalNodes>0 -1 60 0.004950136877596378</internalNodes>
-          <leafValues>-0.20061230659484863 0.3480988144874573</leafValues>
+          <internalNodes>0 -1 128 -0.017131173983216286</internalNodes>
+          <leafValues>0.39576342701911926 -0.1953119933605194</leafValues>
         </_>
         <_>
-          <internalNodes>0 -1 54 -0.006773181725293398</internalNodes>
-          <leafValues>0.11539094895124435 -0.5756696462631226</leafValues>
+          <internalNodes>0 -1 14 -0.0006124206120148301</internalNodes>
+          <leafValues>-0.5899081230163574 0.1429777294397354</leafValues>
         </_>
         <_>
-          <internalNodes>0 -1 133 -0.023754287511110306</internalNodes>
-          <leafValues>0.34487035870552063 -0.2282533198595047</leafValues>
+          <internalNodes>0 -1 102 -0.005036018788814545</internalNodes>
+          <leafValues>0.45112836360931396 -0.16873699426651</leafValues>
         </_>
         <_>
-          <internalNodes>0 -1 163 0.008568713441491127</internalNodes>
-          <leafValues>-0.1460382044315338 0.4798707664012909</leafValues>
+          <internalNodes>0 -1 85 0.00044560153037309647</internalNodes>
+          <leafValues>0.10680690407752991 -0.7112480998039246</leafValues>
         </_>
         <_>
-          <internalNodes>0 -1 109 -0.0011220581363886595</internalNodes>
-          <leafValues>-0.6211664080619812 0.12323212623596191</leafValues>
+          <internalNodes>0 -1 150 -0.010091358795762062</internalNodes>
+          <leafValues>0.1896396428346634 -0.3654433786869049</leafValues>
         </_>
         <_>
-          <internalNodes>0 -1 202 -0.007994079031050205</internalNodes>
-          <leafValues>0.4343339204788208 -0.14757691323757172</leafValues>
+          <internalNodes>0 -1 53 -0.009093456901609898</internalNodes>
+          <leafValues>0.36171409487724304 -0.20747512578964233</leafValues>
         </_>
         <_>
-          <internalNodes>0 -1 109 0.0008187880739569664</internalNodes>
-          <leafValues>0.09726370126008987 -0.6348652839660645</leafValues>
+          <internalNodes>0 -1 190 0.020521756261587143</internalNodes>
+          <leafValues>-0.12090706080198288 0.6031417846679688</leafValues>
         </_>
         <_>
-          <internalNodes>0 -1 48 -0.007861675694584846</internalNodes>
-          <leafValues>0.2778140604496002 -0.21072784066200256</leafValues>
+          <internalNodes>0 -1 85 -0.0006924493936821818</internalNodes>
+          <leafValues>-0.7875351905822754 0.09884999692440033</leafValues>
         </_>
         <_>
-          <internalNodes>0 -1 94 -0.0033446750603616238</internalNodes>
-          <leafValues>0.40513867139816284 -0.1307976394891739</leafValues>
+          <internalNodes>0 -1 97 0.00433790497481823</internalNodes>
+          <leafValues>-0.156301349401474 0.5577123165130615</leafValues>
         </_>
         <_>
-          <internalNodes>0 -1 189 -0.011364072561264038</internalNodes>
-          <leafValues>0.35742563009262085 -0.14660882949829102</leafValues>
+          <internalNodes>0 -1 109 0.0038755086716264486</internalNodes>
+          <leafValues>-0.13018225133419037 0.4953954517841339</leafValues>
         </_>
         <_>
-          <internalNodes>0 -1 11 0.0006622677901759744</internalNodes>
-          <leafValues>0.13099923729896545 -0.4001603126525879</leafValues>
+          <internalNodes>0 -1 95 -0.003494427539408207</internalNodes>
+          <leafValues>0.4883352220058441 -0.1329929679632187</leafValues>
         </_>
         <_>
-          <internalNodes>0 -1 108 -0.0058761704713106155</internalNodes>
-          <leafValues>0.34507304430007935 -0.14879699051380157</leafValues>
+          <internalNodes>0 -1 12 -0.0015575748402625322</internalNodes>
+          <leafValues>-0.763205349445343 0.09170045703649521</leafValues>
         </_>
         <_>
-          <internalNodes>0 -1 102 0.003584918798878789</internalNodes>
-          <leafValues>-0.1689237505197525 0.38196370005607605</leafValues>
+          <internalNodes>0 -1 191 -0.01995128020644188</internalNodes>
+          <leafValues>0.511402428150177 -0.13872122764587402</leafValues>
         </_>
         <_>
-          <internalNodes>0 -1 13 -0.0005329643609002233</internalNodes>
-          <leafValues>-0.4946252405643463 0.11198791116476059</leafValues>
+          <internalNodes>0 -1 161 -0.005215172190219164</internalNodes>
+          <leafValues>0.3416200280189514 -0.17067843675613403</leafValues>
         </_>
         <_>
-          <internalNodes>0 -1 163 -0.005488263443112373</internalNodes>
-          <leafValues>0.33628180623054504 -0.15159641206264496</leafValues>
+          <internalNodes>0 -1 73 -0.030295532196760178</internalNodes>
+          <leafValues>0.16723215579986572 -0.387736976146698</leafValues>
         </_>
         <_>
-          <internalNodes>0 -1 51 -0.012816553935408592</internalNodes>
-          <leafValues>0.11646988987922668 -0.4433152675628662</leafValues>
-        </_>
-        <_>
-          <internalNodes>0 -1 190 -0.03943352401256561</internalNodes>
-          <leafValues>0.5097073316574097 -0.09744849056005478</leafValues>
-        </_>
-        <_>
-          <internalNodes>0 -1 185 -0.010445842519402504</internalNodes>
-          <leafValues>0.31551459431648254 -0.1383635699748993</leafValues>
-        </_>
-        <_>
-          <internalNodes>0 -1 143 -0.07461730390787125</internalNodes>
-          <leafValues>0.3207572102546692 -0.14869721233844757</leafValues>
-        </_>
-        <_>
-          <internalNodes>0 -1 194 -0.011522073298692703</internalNodes>
-          <leafValues>0.3052186071872711 -0.16381728649139404</leafValues>
-        </_>
-        <_>
-          <internalNodes>0 -1 141 -0.023615648970007896</internalNodes>
-          <leafValues>-0.7598810791969299 0.06419967114925385</leafValues>
-        </_>
-        <_>
-          <internalNodes>0 -1 212 -0.03898126631975174</internalNodes>
-          <leafValues>0.4221760630607605 -0.12016908079385757</leafValues>
-        </_>
-        <_>
-          <internalNodes>0 -1 219 0.06628209352493286</internalNodes>
-          <leafValues>0.09282129257917404 -0.49950751662254333</leafValues>
+          <internalNodes>0 -1 101 -0.002634678967297077</internalNodes>
+          <leafValues>0.33098334074020386 -0.18000034987926483</leafValues>
         </_>
       </weakClassifiers>
     </_>
     <!-- stage 7 -->
     <_>
-      <maxWeakCount>31</maxWeakCount>
-      <stageThreshold>-1.2869489192962646</stageThreshold>
+      <maxWeakCount>16</maxWeakCount>
+      <stageThreshold>-1.2100950479507446</stageThreshold>
       <weakClassifiers>
         <_>
-          <internalNodes>0 -1 25 -0.023536596447229385</internalNodes>
-          <leafValues>0.4064315855503082 -0.157797172665596</leafValues>
+          <internalNodes>0 -1 18 -0.010387532413005829</internalNodes>
+          <leafValues>0.5615061521530151 -0.21156547963619232</leafValues>
         </_>
         <_>
-          <internalNodes>0 -1 159 -0.01181250810623169</internalNodes>
-          <leafValues>0.48401451110839844 -0.1221742257475853</leafValues>
+          <internalNodes>0 -1 65 0.002184842713177204</internalNodes>
+          <leafValues>-0.2561724781990051 0.3322862982749939</leafValues>
         </_>
         <_>
-          <internalNodes>0 -1 132 0.002263803966343403</internalNodes>
-          <leafValues>0.09837022423744202 -0.5877698659896851</leafValues>
+          <internalNodes>0 -1 30 0.008091752417385578</internalNodes>
+          <leafValues>-0.17477604746818542 0.39121121168136597</leafValues>
         </_>
         <_>
-          <internalNodes>0 -1 118 -0.006626012735068798</internalNodes>
-          <leafValues>0.25246569514274597 -0.21006007492542267</leafValues>
+          <internalNodes>0 -1 32 -0.016745835542678833</internalNodes>
+          <leafValues>0.461914986371994 -0.1738603711128235</leafValues>
         </_>
         <_>
-          <internalNodes>0 -1 181 -0.014358493499457836</internalNodes>
-          <leafValues>0.38249558210372925 -0.13345785439014435</leafValues>
+          <internalNodes>0 -1 94 -0.002259330591186881</internalNodes>
+          <leafValues>0.3828486204147339 -0.1478181779384613</leafValues>
         </_>
         <_>
-          <internalNodes>0 -1 172 -0.02663246914744377</internalNodes>
-          <leafValues>0.45102444291114807 -0.09838928282260895</leafValues>
+          <internalNodes>0 -1 12 0.001022458542138338</internalNodes>
+          <leafValues>0.112123042345047 -0.583223283290863</leafValues>
         </_>
         <_>
-          <internalNodes>0 -1 166 0.03703499212861061</internalNodes>
-          <leafValues>-0.07719740271568298 0.6081971526145935</leafValues>
+          <internalNodes>0 -1 8 0.006044572219252586</internalNodes>
+          <leafValues>-0.1471572071313858 0.4527055323123932</leafValues>
         </_>
         <_>
-          <internalNodes>0 -1 71 -0.05209590494632721</internalNodes>
-          <leafValues>0.13161638379096985 -0.3737015426158905</leafValues>
+          <internalNodes>0 -1 160 -0.014535084366798401</internalNodes>
+          <leafValues>0.4591157138347626 -0.12568800151348114</leafValues>
         </_>
         <_>
-          <internalNodes>0 -1 116 -0.006137074436992407</internalNodes>
-          <leafValues>0.24401557445526123 -0.17645347118377686</leafValues>
+          <internalNodes>0 -1 166 -0.02985971048474312</internalNodes>
+          <leafValues>0.5882368683815002 -0.0913681760430336</leafValues>
         </_>
         <_>
-          <internalNodes>0 -1 26 0.0020444905385375023</internalNodes>
-          <leafValues>0.06810037046670914 -0.708240270614624</leafValues>
+          <internalNodes>0 -1 59 -0.013607596978545189</internalNodes>
+          <leafValues>0.1429615020751953 -0.4430093765258789</leafValues>
         </_>
         <_>
-          <internalNodes>0 -1 60 0.0007868095999583602</internalNodes>
-          <leafValues>-0.25278356671333313 0.18112148344516754</leafValues>
+          <internalNodes>0 -1 158 0.01058338861912489</internalNodes>
+          <leafValues>-0.14608082175254822 0.450926274061203</leafValues>
         </_>
         <_>
-          <internalNodes>0 -1 197 0.0023748904932290316</internalNodes>
-          <leafValues>-0.09236520528793335 0.45601987838745117</leafValues>
+          <internalNodes>0 -1 196 0.019841957837343216</internalNodes>
+          <leafValues>-0.10235618054866791 0.5733602046966553</leafValues>
         </_>
         <_>
-          <internalNodes>0 -1 128 -0.01464427262544632</internalNodes>
-          <leafValues>0.3427346348762512 -0.11857850849628448</leafValues>
+          <internalNodes>0 -1 41 -0.0737679973244667</internalNodes>
+          <leafValues>-0.6987614631652832 0.09693517535924911</leafValues>
         </_>
         <_>
-          <internalNodes>0 -1 212 -0.045005105435848236</internalNodes>
-          <leafValues>0.43215063214302063 -0.10665157437324524</leafValues>
+          <internalNodes>0 -1 108 -0.0067338766530156136</internalNodes>
+          <leafValues>0.36870118975639343 -0.15791970491409302</leafValues>
         </_>
         <_>
-          <internalNodes>0 -1 79 0.00044729840010404587</internalNodes>
-          <leafValues>0.0692875012755394 -0.7004607915878296</leafValues>
+          <internalNodes>0 -1 127 -0.032574526965618134</internalNodes>
+          <leafValues>0.4810486435890198 -0.12062425166368484</leafValues>
         </_>
         <_>
-          <internalNodes>0 -1 79 -0.0004126688581891358</internalNodes>
-          <leafValues>-0.5980972051620483 0.07550466060638428</leafValues>
-        </_>
-        <_>
-          <internalNodes>0 -1 98 -0.004163371864706278</internalNodes>
-          <leafValues>0.32535406947135925 -0.1469239592552185</leafValues>
-        </_>
-        <_>
-          <internalNodes>0 -1 123 -0.04622527211904526</internalNodes>
-          <leafValues>-0.7885102033615112 0.059717316180467606</leafValues>
-        </_>
-        <_>
-          <internalNodes>0 -1 140 -0.008656329475343227</internalNodes>
-          <leafValues>0.2565651535987854 -0.17094846069812775</leafValues>
-        </_>
-        <_>
-          <internalNodes>0 -1 190 -0.03176950663328171</internalNodes>
-          <leafValues>0.46813827753067017 -0.1062127873301506</leafValues>
-        </_>
-        <_>
-          <internalNodes>0 -1 55 0.009390035644173622</internalNodes>
-          <leafValues>0.09402678161859512 -0.510888934135437</leafValues>
-        </_>
-        <_>
-          <internalNodes>0 -1 151 -0.0051689655520021915</internalNodes>
-          <leafValues>0.29699593782424927 -0.14627626538276672</leafValues>
-        </_>
-        <_>
-          <internalNodes>0 -1 189 -0.019207745790481567</internalNodes>
-          <leafValues>0.3484379053115845 -0.10065729916095734</leafValues>
-        </_>
-        <_>
-          <internalNodes>0 -1 182 -0.014014078304171562</internalNodes>
-          <leafValues>0.31116387248039246 -0.11567718535661697</leafValues>
-        </_>
-        <_>
-          <internalNodes>0 -1 173 0.015463106334209442</internalNodes>
-          <leafValues>-0.10468073189258575 0.38411399722099304</leafValues>
-        </_>
-        <_>
-          <internalNodes>0 -1 203 0.007316600531339645</internalNodes>
-          <leafValues>-0.11872143298387527 0.2972915470600128</leafValues>
-        </_>
-        <_>
-          <internalNodes>0 -1 201 0.0013630144530907273</internalNodes>
-          <leafValues>0.08673562854528427 -0.44377753138542175</leafValues>
-        </_>
-        <_>
-          <internalNodes>0 -1 199 -0.002014600671827793</internalNodes>
-          <leafValues>0.384137362241745 -0.10721425712108612</leafValues>
-        </_>
-        <_>
-          <internalNodes>0 -1 199 0.0015902589075267315</internalNodes>
-          <leafValues>-0.10713297128677368 0.3615681231021881</leafValues>
-        </_>
-        <_>
-          <internalNodes>0 -1 178 -0.025321805849671364</internalNodes>
-          <leafValues>0.2520696818828583 -0.1429441273212433</leafValues>
-        </_>
-        <_>
-          <internalNodes>0 -1 58 0.017068007960915565</internalNodes>
-          <leafValues>0.05662455037236214 -0.6407886147499084</leafValues>
+          <internalNodes>0 -1 191 -0.021845422685146332</internalNodes>
+          <leafValues>0.45430928468704224 -0.10790110379457474</leafValues>
         </_>
       </weakClassifiers>
     </_>
     <!-- stage 8 -->
     <_>
-      <maxWeakCount>30</maxWeakCount>
-      <stageThreshold>-1.123719334602356</stageThreshold>
+      <maxWeakCount>17</maxWeakCount>
+      <stageThreshold>-1.1937992572784424</stageThreshold>
       <weakClassifiers>
         <_>
-          <internalNodes>0 -1 131 -0.021558620035648346</internalNodes>
-          <leafValues>0.3193768858909607 -0.18463999032974243</leafValues>
+          <internalNodes>0 -1 22 0.03000352531671524</internalNodes>
+          <leafValues>-0.14134226739406586 0.6267510056495667</leafValues>
         </_>
         <_>
-          <internalNodes>0 -1 13 -0.0007380737806670368</internalNodes>
-          <leafValues>-0.5885154604911804 0.08754246681928635</leafValues>
+          <internalNodes>0 -1 24 0.0014868145808577538</internalNodes>
+          <leafValues>0.1285533756017685 -0.6096841096878052</leafValues>
         </_>
         <_>
-          <internalNodes>0 -1 34 0.011615201830863953</internalNodes>
-          <leafValues>-0.17642205953598022 0.2989974021911621</leafValues>
+          <internalNodes>0 -1 118 -0.012799701653420925</internalNodes>
+          <leafValues>0.37714672088623047 -0.20589466392993927</leafValues>
         </_>
         <_>
-          <internalNodes>0 -1 149 -0.0037453705444931984</internalNodes>
-          <leafValues>0.31994229555130005 -0.15239210426807404</leafValues>
+          <internalNodes>0 -1 196 -0.011719578877091408</internalNodes>
+          <leafValues>0.3674609363079071 -0.1775672286748886</leafValues>
         </_>
         <_>
-          <internalNodes>0 -1 201 -0.0012624377850443125</internalNodes>
-          <leafValues>-0.4770577847957611 0.10489167273044586</leafValues>
+          <internalNodes>0 -1 196 0.013724974356591702</internalNodes>
+          <leafValues>-0.13886599242687225 0.5390196442604065</leafValues>
         </_>
         <_>
-          <internalNodes>0 -1 169 0.023324765264987946</internalNodes>
-          <leafValues>-0.09856618940830231 0.4856676161289215</leafValues>
+          <internalNodes>0 -1 170 -0.02904704585671425</internalNodes>
+          <leafValues>0.629389226436615 -0.08543730527162552</leafValues>
         </_>
         <_>
-          <internalNodes>0 -1 53 0.05163854360580444</internalNodes>
-          <leafValues>-0.10334151983261108 0.4595144987106323</leafValues>
+          <internalNodes>0 -1 192 -0.020366540178656578</internalNodes>
+          <leafValues>0.4426013231277466 -0.13171207904815674</leafValues>
         </_>
         <_>
-          <internalNodes>0 -1 219 0.10171288251876831</internalNodes>
-          <leafValues>0.05888736993074417 -0.8193303942680359</leafValues>
+          <internalNodes>0 -1 110 -0.0007770944503135979</internalNodes>
+          <leafValues>-0.47064870595932007 0.13373567163944244</leafValues>
         </_>
         <_>
-          <internalNodes>0 -1 160 -0.02371816337108612</internalNodes>
-          <leafValues>0.42244818806648254 -0.11199622601270676</leafValues>
+          <internalNodes>0 -1 110 0.00043636985355988145</internalNodes>
+          <leafValues>0.11963847279548645 -0.4513324499130249</leafValues>
         </_>
         <_>
-          <internalNodes>0 -1 27 0.005976691842079163</internalNodes>
-          <leafValues>-0.12834081053733826 0.33867424726486206</leafValues>
+          <internalNodes>0 -1 209 0.014893755316734314</internalNodes>
+          <leafValues>-0.11638013273477554 0.5368624925613403</leafValues>
         </_>
         <_>
-          <internalNodes>0 -1 142 -0.07027823477983475</internalNodes>
-          <leafValues>0.3116002082824707 -0.13993851840496063</leafValues>
+          <internalNodes>0 -1 87 0.002308422001078725</internalNodes>
+          <leafValues>-0.09922557324171066 0.5140100121498108</leafValues>
         </_>
         <_>
-          <internalNodes>0 -1 193 -0.018847068771719933</internalNodes>
-          <leafValues>0.39663562178611755 -0.10039817541837692</leafValues>
+          <internalNodes>0 -1 183 0.013687828555703163</internalNodes>
+          <leafValues>-0.1261061578989029 0.4125422537326813</leafValues>
         </_>
         <_>
-          <internalNodes>0 -1 78 -0.0005982718430459499</internalNodes>
-          <leafValues>-0.6366626620292664 0.06590486317873001</leafValues>
+          <internalNodes>0 -1 147 -0.002953407121822238</internalNodes>
+          <leafValues>0.33731862902641296 -0.16234518587589264</leafValues>
         </_>
         <_>
-          <internalNodes>0 -1 184 -0.00876542553305626</internalNodes>
-          <leafValues>0.29013368487358093 -0.1460086703300476</leafValues>
+          <internalNodes>0 -1 87 -0.0014193460810929537</internalNodes>
+          <leafValues>0.367268443107605 -0.1470288783311844</leafValues>
         </_>
         <_>
-          <internalNodes>0 -1 188 -0.01830410584807396</internalNodes>
-          <leafValues>0.3919939696788788 -0.10465391725301743</leafValues>
+          <internalNodes>0 -1 59 -0.006229679100215435</internalNodes>
+          <leafValues>0.10414508730173111 -0.5588840246200562</leafValues>
         </_>
         <_>
-          <internalNodes>0 -1 168 -0.015610878355801105</internalNodes>
-          <leafValues>0.3622843325138092 -0.10415558516979218</leafValues>
+          <internalNodes>0 -1 204 -0.0025315298698842525</internalNodes>
+          <leafValues>0.41053032875061035 -0.15108399093151093</leafValues>
         </_>
         <_>
-          <internalNodes>0 -1 78 0.0006578341126441956</internalNodes>
-          <leafValues>0.06433870643377304 -0.6986584663391113</leafValues>
-        </_>
-        <_>
-          <internalNodes>0 -1 190 -0.009332120418548584</internalNodes>
-          <leafValues>0.229295551776886 -0.18100868165493011</leafValues>
-        </_>
-        <_>
-          <internalNodes>0 -1 163 -0.013510020449757576</internalNodes>
-          <leafValues>0.4356051981449127 -0.10924378037452698</leafValues>
-        </_>
-        <_>
-          <internalNodes>0 -1 109 0.0004337054560892284</internalNodes>
-          <leafValues>0.100325807929039 -0.3908592164516449</leafValues>
-        </_>
-        <_>
-          <internalNodes>0 -1 8 0.0064239585772156715</internalNodes>
-          <leafValues>-0.12084949016571045 0.3423581123352051</leafValues>
-        </_>
-        <_>
-          <internalNodes>0 -1 62 0.02716922014951706</internalNodes>
-          <leafValues>0.060663606971502304 -0.6453272104263306</leafValues>
-        </_>
-        <_>
-          <internalNodes>0 -1 132 0.0006271493039093912</internalNodes>
-          <leafValues>0.10630548745393753 -0.354710191488266</leafValues>
-        </_>
-        <_>
-          <internalNodes>0 -1 41 0.009856387972831726</internalNodes>
-          <leafValues>0.050770070403814316 -0.7172014713287354</leafValues>
-        </_>
-        <_>
-          <internalNodes>0 -1 80 -0.0016023337375372648</internalNodes>
-          <leafValues>0.325104683637619 -0.12448156625032425</leafValues>
-        </_>
-        <_>
-          <internalNodes>0 -1 87 0.0077355364337563515</internalNodes>
-          <leafValues>-0.07591886818408966 0.5324913859367371</leafValues>
-        </_>
-        <_>
-          <internalNodes>0 -1 15 -0.007122843060642481</internalNodes>
-          <leafValues>0.3464601933956146 -0.11722623556852341</leafValues>
-        </_>
-        <_>
-          <internalNodes>0 -1 61 -0.0024806351866573095</internalNodes>
-          <leafValues>0.12124044448137283 -0.34075266122817993</leafValues>
-        </_>
-        <_>
-          <internalNodes>0 -1 180 -0.01575896516442299</internalNodes>
-          <leafValues>0.3303692638874054 -0.10219850391149521</leafValues>
-        </_>
-        <_>
-          <internalNodes>0 -1 177 -0.0036415739450603724</internalNodes>
-          <leafValues>0.2286517173051834 -0.14689382910728455</leafValues>
+          <internalNodes>0 -1 43 0.0007646906306035817</internalNodes>
+          <leafValues>-0.24104109406471252 0.26206284761428833</leafValues>
         </_>
       </weakClassifiers>
     </_>
     <!-- stage 9 -->
     <_>
-      <maxWeakCount>31</maxWeakCount>
-      <stageThreshold>-1.095725178718567</stageThreshold>
+      <maxWeakCount>23</maxWeakCount>
+      <stageThreshold>-1.3903253078460693</stageThreshold>
       <weakClassifiers>
         <_>
-          <internalNodes>0 -1 18 -0.006568324752151966</internalNodes>
-          <leafValues>0.3141360580921173 -0.20395874977111816</leafValues>
+          <internalNodes>0 -1 170 0.022267403081059456</internalNodes>
+          <leafValues>-0.11373693495988846 0.6295479536056519</leafValues>
         </_>
         <_>
-          <internalNodes>0 -1 34 0.01056027039885521</internalNodes>
-          <leafValues>-0.17440178990364075 0.2742193043231964</leafValues>
+          <internalNodes>0 -1 158 -0.018576091155409813</internalNodes>
+          <leafValues>0.5874183177947998 -0.13792921602725983</leafValues>
         </_>
         <_>
-          <internalNodes>0 -1 60 0.0006037909188307822</internalNodes>
-          <leafValues>-0.26581209897994995 0.16551250219345093</leafValues>
+          <internalNodes>0 -1 11 -0.0021163104102015495</internalNodes>
+          <leafValues>0.4034669101238251 -0.18078497052192688</leafValues>
         </_>
         <_>
-          <internalNodes>0 -1 10 0.0006961469771340489</internalNodes>
-          <leafValues>0.10860088467597961 -0.47362929582595825</leafValues>
+          <internalNodes>0 -1 75 0.008064722642302513</internalNodes>
+          <leafValues>-0.1953660249710083 0.311553955078125</leafValues>
         </_>
         <_>
-          <internalNodes>0 -1 214 0.013854354619979858</internalNodes>
-          <leafValues>-0.14317338168621063 0.3120601177215576</leafValues>
+          <internalNodes>0 -1 116 -0.006548848003149033</internalNodes>
+          <leafValues>0.276610791683197 -0.21504054963588715</leafValues>
         </_>
         <_>
-          <internalNodes>0 -1 49 -0.004886620678007603</internalNodes>
-          <leafValues>0.09967635571956635 -0.38392773270606995</leafValues>
+          <internalNodes>0 -1 131 0.0024428842589259148</internalNodes>
+          <leafValues>0.11337068676948547 -0.5875502228736877</leafValues>
         </_>
         <_>
-          <internalNodes>0 -1 38 0.02333257347345352</internalNodes>
-          <leafValues>-0.12391911447048187 0.3553510010242462</leafValues>
+          <internalNodes>0 -1 193 -0.014419790357351303</internalNodes>
+          <leafValues>0.42604419589042664 -0.15080846846103668</leafValues>
         </_>
         <_>
-          <internalNodes>0 -1 124 -0.0039377640932798386</internalNodes>
-          <leafValues>0.2993490397930145 -0.12085866183042526</leafValues>
+          <internalNodes>0 -1 38 0.007862929254770279</internalNodes>
+          <leafValues>0.09174852073192596 -0.6624078750610352</leafValues>
         </_>
         <_>
-          <internalNodes>0 -1 211 0.0791512280702591</internalNodes>
-          <leafValues>-0.057504668831825256 0.6377841830253601</leafValues>
+          <internalNodes>0 -1 171 0.007126411888748407</internalNodes>
+          <leafValues>-0.15863530337810516 0.4035293757915497</leafValues>
         </_>
         <_>
-          <internalNodes>0 -1 121 0.03763744235038757</internalNodes>
-          <leafValues>0.0584060475230217 -0.7623254656791687</leafValues>
+          <internalNodes>0 -1 2 -0.0002562132722232491</internalNodes>
+          <leafValues>-0.5735774040222168 0.11231382936239243</leafValues>
         </_>
         <_>
-          <internalNodes>0 -1 84 -0.002269282005727291</internalNodes>
-          <leafValues>0.31630510091781616 -0.12128273397684097</leafValues>
+          <internalNodes>0 -1 25 -0.006534728221595287</internalNodes>
+          <leafValues>0.41251546144485474 -0.13573980331420898</leafValues>
         </_>
         <_>
-          <internalNodes>0 -1 141 -0.0008908365853130817</internalNodes>
-          <leafValues>0.14962799847126007 -0.23944121599197388</leafValues>
+          <internalNodes>0 -1 218 -0.034907594323158264</internalNodes>
+          <leafValues>0.4182600975036621 -0.125005304813385</leafValues>
         </_>
         <_>
-          <internalNodes>0 -1 109 -0.0007545341504737735</internalNodes>
-          <leafValues>-0.41197559237480164 0.08916264772415161</leafValues>
+          <internalNodes>0 -1 133 -0.03384162485599518</internalNodes>
+          <leafValues>0.41513994336128235 -0.13522592186927795</leafValues>
         </_>
         <_>
-          <internalNodes>0 -1 177 0.06659449636936188</internalNodes>
-          <leafValues>-0.052156541496515274 0.7627664804458618</leafValues>
+          <internalNodes>0 -1 2 0.0004920415813103318</internalNodes>
+          <leafValues>0.0809328705072403 -0.6682482957839966</leafValues>
         </_>
         <_>
-          <internalNodes>0 -1 109 0.001140667125582695</internalNodes>
-          <leafValues>0.06394798308610916 -0.6463105082511902</leafValues>
+          <internalNodes>0 -1 186 -0.021909015253186226</internalNodes>
+          <leafValues>0.4269314706325531 -0.11967314034700394</leafValues>
         </_>
         <_>
-          <internalNodes>0 -1 162 -0.012166794389486313</internalNodes>
-          <leafValues>0.3039267063140869 -0.13298454880714417</leafValues>
+          <internalNodes>0 -1 183 -0.007037208881229162</internalNodes>
+          <leafValues>0.3282344937324524 -0.16627605259418488</leafValues>
         </_>
         <_>
-          <internalNodes>0 -1 206 -0.020670965313911438</internalNodes>
-          <leafValues>0.3632657527923584 -0.10583194345235825</leafValues>
+          <internalNodes>0 -1 162 -0.010442184284329414</internalNodes>
+          <leafValues>0.4120444357395172 -0.11318942159414291</leafValues>
         </_>
         <_>
-          <internalNodes>0 -1 24 0.008891208097338676</internalNodes>
-          <leafValues>-0.12807978689670563 0.2713943421840668</leafValues>
+          <internalNodes>0 -1 68 -0.010000191628932953</internalNodes>
+          <leafValues>0.14102351665496826 -0.35124456882476807</leafValues>
         </_>
         <_>
-          <internalNodes>0 -1 198 0.0021267631091177464</internalNodes>
-          <leafValues>-0.1015743687748909 0.3695705831050873</leafValues>
+          <internalNodes>0 -1 194 -0.011264673434197903</internalNodes>
+          <leafValues>0.3610973060131073 -0.13335523009300232</leafValues>
         </_>
         <_>
-          <internalNodes>0 -1 168 -0.031061800196766853</internalNodes>
-          <leafValues>0.5059319734573364 -0.06594672054052353</leafValues>
+          <internalNodes>0 -1 187 -0.006173521280288696</internalNodes>
+          <leafValues>0.3217448592185974 -0.15057805180549622</leafValues>
         </_>
         <_>
-          <internalNodes>0 -1 74 -0.15235523879528046</internalNodes>
-          <leafValues>0.11538837105035782 -0.365390807390213</leafValues>
+          <internalNodes>0 -1 89 -0.0015979992458596826</internalNodes>
+          <leafValues>0.30921947956085205 -0.12766021490097046</leafValues>
         </_>
         <_>
-          <internalNodes>0 -1 36 -0.028314679861068726</internalNodes>
-          <leafValues>0.3199681341648102 -0.12500566244125366</leafValues>
+          <internalNodes>0 -1 85 0.0004404238425195217</internalNodes>
+          <leafValues>0.06414787471294403 -0.6761839389801025</leafValues>
         </_>
         <_>
-          <internalNodes>0 -1 83 -0.001834353432059288</internalNodes>
-          <leafValues>0.3123916983604431 -0.10515899211168289</leafValues>
-        </_>
-        <_>
-          <internalNodes>0 -1 176 -0.01910126954317093</internalNodes>
-          <leafValues>0.3189685642719269 -0.09981349110603333</leafValues>
-        </_>
-        <_>
-          <internalNodes>0 -1 66 0.007568996399641037</internalNodes>
-          <leafValues>-0.11967765539884567 0.36798718571662903</leafValues>
-        </_>
-        <_>
-          <internalNodes>0 -1 194 -0.03125610202550888</internalNodes>
-          <leafValues>0.4045340418815613 -0.08049368113279343</leafValues>
-        </_>
-        <_>
-          <internalNodes>0 -1 1 -0.0004371804534457624</internalNodes>
-          <leafValues>-0.454813152551651 0.08281127363443375</leafValues>
-        </_>
-        <_>
-          <internalNodes>0 -1 28 0.004690542817115784</internalNodes>
-          <leafValues>0.07614507526159286 -0.44795453548431396</leafValues>
-        </_>
-        <_>
-          <internalNodes>0 -1 187 -0.0333423912525177</internalNodes>
-          <leafValues>0.36971354484558105 -0.08853896707296371</leafValues>
-        </_>
-        <_>
-          <internalNodes>0 -1 57 -0.0018874360248446465</internalNodes>
-          <leafValues>0.2591341733932495 -0.12344713509082794</leafValues>
-        </_>
-        <_>
-          <internalNodes>0 -1 168 0.026635218411684036</internalNodes>
-          <leafValues>-0.07660897821187973 0.51263827085495</leafValues>
+          <internalNodes>0 -1 71 0.012520669028162956</internalNodes>
+          <leafValues>-0.09538338333368301 0.49166062474250793</leafValues>
         </_>
       </weakClassifiers>
     </_>
     <!-- stage 10 -->
     <_>
-      <maxWeakCount>38</maxWeakCount>
-      <stageThreshold>-1.0715954303741455</stageThreshold>
+      <maxWeakCount>16</maxWeakCount>
+      <stageThreshold>-1.1683032512664795</stageThreshold>
       <weakClassifiers>
         <_>
-          <internalNodes>0 -1 17 -0.0143470773473382</internalNodes>
-          <leafValues>0.3611401319503784 -0.1402127593755722</leafValues>
+          <internalNodes>0 -1 196 -0.02836461365222931</internalNodes>
+          <leafValues>0.5580599308013916 -0.1453777402639389</leafValues>
         </_>
         <_>
-          <internalNodes>0 -1 215 0.02458924986422062</internalNodes>
-          <leafValues>-0.09238039702177048 0.5131446719169617</leafValues>
+          <internalNodes>0 -1 48 0.0014297047164291143</internalNodes>
+          <leafValues>-0.2687367796897888 0.26575398445129395</leafValues>
         </_>
         <_>
-          <internalNodes>0 -1 127 -0.002267807722091675</internalNodes>
-          <leafValues>0.21022433042526245 -0.21515531837940216</leafValues>
+          <internalNodes>0 -1 113 -0.005843856371939182</internalNodes>
+          <leafValues>0.34996315836906433 -0.17137359082698822</leafValues>
         </_>
         <_>
-          <internalNodes>0 -1 11 -0.0006801678100600839</internalNodes>
-          <leafValues>-0.4751012325286865 0.08049745857715607</leafValues>
+          <internalNodes>0 -1 14 0.0015857149846851826</internalNodes>
+          <leafValues>0.08913706243038177 -0.5643101334571838</leafValues>
         </_>
         <_>
-          <internalNodes>0 -1 76 -0.0010383131448179483</internalNodes>
-          <leafValues>0.3602314293384552 -0.12173301726579666</leafValues>
+          <internalNodes>0 -1 179 -0.010487452149391174</internalNodes>
+          <leafValues>0.32490986585617065 -0.15902501344680786</leafValues>
         </_>
         <_>
-          <internalNodes>0 -1 122 -0.018042579293251038</internalNodes>
-          <leafValues>-0.45363229513168335 0.08984243124723434</leafValues>
+          <internalNodes>0 -1 173 0.014973213896155357</internalNodes>
+          <leafValues>-0.15707513689994812 0.46330443024635315</leafValues>
         </_>
         <_>
-          <internalNodes>0 -1 47 0.0003092942060902715</internalNodes>
-          <leafValues>-0.25484633445739746 0.14748705923557281</leafValues>
+          <internalNodes>0 -1 172 -0.010648232884705067</internalNodes>
+          <leafValues>0.3679425120353699 -0.1335347443819046</leafValues>
         </_>
         <_>
-          <internalNodes>0 -1 165 0.028791334480047226</internalNodes>
-          <leafValues>0.060926686972379684 -0.5445114374160767</leafValues>
+          <internalNodes>0 -1 185 -0.02037668228149414</internalNodes>
+          <leafValues>0.41380763053894043 -0.11615101248025894</leafValues>
         </_>
         <_>
-          <internalNodes>0 -1 5 -0.0008462403202429414</internalNodes>
-          <leafValues>-0.37874677777290344 0.07974972575902939</leafValues>
+          <internalNodes>0 -1 69 -0.03330919146537781</internalNodes>
+          <leafValues>0.14420688152313232 -0.3986383378505707</leafValues>
         </_>
         <_>
-          <internalNodes>0 -1 198 -0.0015343467239290476</internalNodes>
-          <leafValues>0.29573026299476624 -0.11000475287437439</leafValues>
+          <internalNodes>0 -1 211 -0.01929977536201477</internalNodes>
+          <leafValues>0.4296129047870636 -0.1330329328775406</leafValues>
         </_>
         <_>
-          <internalNodes>0 -1 90 -0.0014904136769473553</internalNodes>
-          <leafValues>0.22895292937755585 -0.13574016094207764</leafValues>
+          <internalNodes>0 -1 14 -0.001119090709835291</internalNodes>
+          <leafValues>-0.7245440483093262 0.07273146510124207</leafValues>
         </_>
         <_>
-          <internalNodes>0 -1 190 0.03424641489982605</internalNodes>
-          <leafValues>-0.06279781460762024 0.47410887479782104</leafValues>
+          <internalNodes>0 -1 86 -0.0016726719914004207</internalNodes>
+          <leafValues>0.3901476263999939 -0.13332264125347137</leafValues>
         </_>
         <_>
-          <internalNodes>0 -1 162 -0.01996971294283867</internalNodes>
-          <leafValues>0.4132135808467865 -0.08939006924629211</leafValues>
+          <internalNodes>0 -1 218 -0.03701890632510185</internalNodes>
+          <leafValues>0.4059203565120697 -0.12273231148719788</leafValues>
         </_>
         <_>
-          <internalNodes>0 -1 70 -0.04187552630901337</internalNodes>
-          <leafValues>0.0881943553686142 -0.43573617935180664</leafValues>
+          <internalNodes>0 -1 86 0.0025544397067278624</internalNodes>
+          <leafValues>-0.10030391812324524 0.49132421612739563</leafValues>
         </_>
         <_>
-          <internalNodes>0 -1 12 0.0005209582159295678</internalNodes>
-          <leafValues>0.07400931417942047 -0.44696301221847534</leafValues>
+          <internalNodes>0 -1 84 -0.0004273559898138046</internalNodes>
+          <leafValues>-0.5446267127990723 0.09851154685020447</leafValues>
         </_>
         <_>
-          <internalNodes>0 -1 214 0.023377593606710434</internalNodes>
-          <leafValues>-0.0957799106836319 0.3414263129234314</leafValues>
-        </_>
-        <_>
-          <internalNodes>0 -1 7 0.0036589456722140312</internalNodes>
-          <leafValues>0.043363526463508606 -0.6292022466659546</leafValues>
-        </_>
-        <_>
-          <internalNodes>0 -1 118 -0.008051964454352856</internalNodes>
-          <leafValues>0.1833338737487793 -0.145139679312706</leafValues>
-        </_>
-        <_>
-          <internalNodes>0 -1 188 -0.00507749617099762</internalNodes>
-          <leafValues>0.19541718065738678 -0.12716306746006012</leafValues>
-        </_>
-        <_>
-          <internalNodes>0 -1 191 -0.014858435839414597</internalNodes>
-          <leafValues>0.28821977972984314 -0.11410249769687653</leafValues>
-        </_>
-        <_>
-          <internalNodes>0 -1 179 -0.1317823827266693</internalNodes>
-          <leafValues>-0.7156726717948914 0.040821343660354614</leafValues>
-        </_>
-        <_>
-          <internalNodes>0 -1 161 -0.003202749416232109</internalNodes>
-          <leafValues>0.19740402698516846 -0.14204007387161255</leafValues>
-        </_>
-        <_>
-          <internalNodes>0 -1 211 0.0599338561296463</internalNodes>
-          <leafValues>-0.06437037140130997 0.45081499218940735</leafValues>
-        </_>
-        <_>
-          <internalNodes>0 -1 1 0.0007244246662594378</internalNodes>
-          <leafValues>0.05865367129445076 -0.4867170751094818</leafValues>
-        </_>
-        <_>
-          <internalNodes>0 -1 210 -0.021191585808992386</internalNodes>
-          <leafValues>0.2824230194091797 -0.09745221585035324</leafValues>
-        </_>
-        <_>
-          <internalNodes>0 -1 44 -0.0003654922475107014</internalNodes>
-          <leafValues>0.08864061534404755 -0.32231277227401733</leafValues>
-        </_>
-        <_>
-          <internalNodes>0 -1 4 -0.0012957564322277904</internalNodes>
-          <leafValues>0.2906572222709656 -0.09651729464530945</leafValues>
-        </_>
-        <_>
-          <internalNodes>0 -1 185 -0.019182659685611725</internalNodes>
-          <leafValues>0.27621716260910034 -0.10204575210809708</leafValues>
-        </_>
-        <_>
-          <internalNodes>0 -1 168 0.016460079699754715</internalNodes>
-          <leafValues>-0.09100256860256195 0.37462863326072693</leafValues>
-        </_>
-        <_>
-          <internalNodes>0 -1 78 -0.00033628795063123107</internalNodes>
-          <leafValues>-0.4200321435928345 0.07299114763736725</leafValues>
-        </_>
-        <_>
-          <internalNodes>0 -1 200 -0.0005103967851027846</internalNodes>
-          <leafValues>-0.3184688687324524 0.08690384775400162</leafValues>
-        </_>
-        <_>
-          <internalNodes>0 -1 187 -0.01021258719265461</internalNodes>
-          <leafValues>0.2318035364151001 -0.12056903541088104</leafValues>
-        </_>
-        <_>
-          <internalNodes>0 -1 160 -0.013273632153868675</internalNodes>
-          <leafValues>0.28193941712379456 -0.12007211148738861</leafValues>
-        </_>
-        <_>
-          <internalNodes>0 -1 56 0.0012495104456320405</internalNodes>
-          <leafValues>-0.12919069826602936 0.23910529911518097</leafValues>
-        </_>
-        <_>
-          <internalNodes>0 -1 42 0.27262717485427856</internalNodes>
-          <leafValues>-0.04747776687145233 0.5745390057563782</leafValues>
-        </_>
-        <_>
-          <internalNodes>0 -1 177 -0.006695903372019529</internalNodes>
-          <leafValues>0.2210848480463028 -0.11268246173858643</leafValues>
-        </_>
-        <_>
-          <internalNodes>0 -1 145 0.019372496753931046</internalNodes>
-          <leafValues>0.06394311040639877 -0.4387935996055603</leafValues>
-        </_>
-        <_>
-          <internalNodes>0 -1 156 -0.050409380346536636</internalNodes>
-          <leafValues>-0.47906848788261414 0.05466136708855629</leafValues>
+          <internalNodes>0 -1 91 -0.0020539124961942434</internalNodes>
+          <leafValues>-0.7493909597396851 0.0532347708940506</leafValues>
         </_>
       </weakClassifiers>
     </_>
     <!-- stage 11 -->
     <_>
-      <maxWeakCount>45</maxWeakCount>
-      <stageThreshold>-1.1605353355407715</stageThreshold>
+      <maxWeakCount>23</maxWeakCount>
+      <stageThreshold>-1.2150592803955078</stageThreshold>
       <weakClassifiers>
         <_>
-          <internalNodes>0 -1 110 -0.0038472311571240425</internalNodes>
-          <leafValues>0.28156447410583496 -0.20811676979064941</leafValues>
+          <internalNodes>0 -1 65 0.005514873191714287</internalNodes>
+          <leafValues>-0.19201302528381348 0.35815951228141785</leafValues>
         </_>
         <_>
-          <internalNodes>0 -1 23 0.03861910104751587</internalNodes>
-          <leafValues>-0.08905220776796341 0.45059484243392944</leafValues>
+          <internalNodes>0 -1 208 0.008838729932904243</internalNodes>
+          <leafValues>-0.15351128578186035 0.3952624499797821</leafValues>
         </_>
         <_>
-          <internalNodes>0 -1 174 -0.007544843479990959</internalNodes>
-          <leafValues>0.12206736207008362 -0.3531331717967987</leafValues>
+          <internalNodes>0 -1 29 -0.004870261996984482</internalNodes>
+          <leafValues>-0.44310566782951355 0.13160434365272522</leafValues>
         </_>
         <_>
-          <internalNodes>0 -1 141 0.0038036219775676727</internalNodes>
-          <leafValues>0.06034882739186287 -0.5466604828834534</leafValues>
+          <internalNodes>0 -1 78 0.1613461822271347</internalNodes>
+          <leafValues>-0.13229598104953766 0.441657155752182</leafValues>
         </_>
         <_>
-          <internalNodes>0 -1 30 -0.0065023452043533325</internalNodes>
-          <leafValues>0.23524482548236847 -0.14872941374778748</leafValues>
+          <internalNodes>0 -1 131 0.001443762332201004</internalNodes>
+          <leafValues>0.11519046872854233 -0.45442867279052734</leafValues>
         </_>
         <_>
-          <internalNodes>0 -1 19 -0.0027940794825553894</internalNodes>
-          <leafValues>0.3017975986003876 -0.10961652547121048</leafValues>
+          <internalNodes>0 -1 35 0.018405238166451454</internalNodes>
+          <leafValues>0.06082732230424881 -0.734386682510376</leafValues>
         </_>
         <_>
-          <internalNodes>0 -1 105 -0.008784003555774689</internalNodes>
-          <leafValues>-0.5513418316841125 0.0636264905333519</leafValues>
+          <internalNodes>0 -1 174 -0.012089384719729424</internalNodes>
+          <leafValues>0.36557647585868835 -0.13410684466362</leafValues>
         </_>
         <_>
-          <internalNodes>0 -1 182 -0.02348089963197708</internalNodes>
-          <leafValues>0.35424819588661194 -0.09376213699579239</leafValues>
+          <internalNodes>0 -1 190 0.03705177456140518</internalNodes>
+          <leafValues>-0.06821642071008682 0.5995516777038574</leafValues>
         </_>
         <_>
-          <internalNodes>0 -1 91 -0.002182957250624895</internalNodes>
-          <leafValues>0.2569063603878021 -0.12069857120513916</leafValues>
+          <internalNodes>0 -1 137 -0.09669690579175949</internalNodes>
+          <leafValues>0.3449147343635559 -0.12253236770629883</leafValues>
         </_>
         <_>
-          <internalNodes>0 -1 14 -0.0008365226676687598</internalNodes>
-          <leafValues>-0.36008962988853455 0.08300215005874634</leafValues>
+          <internalNodes>0 -1 174 0.01729271560907364</internalNodes>
+          <leafValues>-0.10414091497659683 0.438927561044693</leafValues>
         </_>
         <_>
-          <internalNodes>0 -1 111 -0.005280733108520508</internalNodes>
-          <leafValues>-0.5215275883674622 0.05186329409480095</leafValues>
+          <internalNodes>0 -1 56 0.020316561684012413</internalNodes>
+          <leafValues>0.0774524137377739 -0.5889694690704346</leafValues>
         </_>
         <_>
-          <internalNodes>0 -1 147 -0.009554781019687653</internalNodes>
-          <leafValues>0.3501951992511749 -0.08512847870588303</leafValues>
+          <internalNodes>0 -1 168 -0.007892449386417866</internalNodes>
+          <leafValues>0.2886682152748108 -0.17290055751800537</leafValues>
         </_>
         <_>
-          <internalNodes>0 -1 146 -0.0024738709907978773</internalNodes>
-          <leafValues>0.24317514896392822 -0.12281995266675949</leafValues>
+          <internalNodes>0 -1 123 -0.00840669497847557</internalNodes>
+          <leafValues>0.28576239943504333 -0.16337543725967407</leafValues>
         </_>
         <_>
-          <internalNodes>0 -1 150 0.032364338636398315</internalNodes>
-          <leafValues>0.04336559772491455 -0.7294895648956299</leafValues>
+          <internalNodes>0 -1 2 -0.0002521061687730253</internalNodes>
+          <leafValues>-0.5515224933624268 0.08978012949228287</leafValues>
         </_>
         <_>
-          <internalNodes>0 -1 153 -0.06251883506774902</internalNodes>
-          <leafValues>-0.7545082569122314 0.030745547264814377</leafValues>
+          <internalNodes>0 -1 199 -0.030454985797405243</internalNodes>
+          <leafValues>0.48189112544059753 -0.1056213304400444</leafValues>
         </_>
         <_>
-          <internalNodes>0 -1 60 0.007839277386665344</internalNodes>
-          <leafValues>-0.11554645746946335 0.25202783942222595</leafValues>
+          <internalNodes>0 -1 177 -0.009204274043440819</internalNodes>
+          <leafValues>0.33857885003089905 -0.12824971973896027</leafValues>
         </_>
         <_>
-          <internalNodes>0 -1 41 -0.005161828827112913</internalNodes>
-          <leafValues>-0.45279839634895325 0.06714189797639847</leafValues>
+          <internalNodes>0 -1 182 -0.010977264493703842</internalNodes>
+          <leafValues>0.35724812746047974 -0.1139000877737999</leafValues>
         </_>
         <_>
-          <internalNodes>0 -1 114 0.0045394450426101685</internalNodes>
-          <leafValues>-0.07882772386074066 0.3836494982242584</leafValues>
+          <internalNodes>0 -1 62 -0.003657588269561529</internalNodes>
+          <leafValues>0.11790543794631958 -0.37273573875427246</leafValues>
         </_>
         <_>
-          <internalNodes>0 -1 114 -0.002805034862831235</internalNodes>
-          <leafValues>0.20383191108703613 -0.1610075980424881</leafValues>
+          <internalNodes>0 -1 107 -0.007462875451892614</internalNodes>
+          <leafValues>-0.49641311168670654 0.08171898871660233</leafValues>
         </_>
         <_>
-          <internalNodes>0 -1 43 0.05058452859520912</internalNodes>
-          <leafValues>0.04667361453175545 -0.6693981885910034</leafValues>
+          <internalNodes>0 -1 222 0.08297079801559448</internalNodes>
+          <leafValues>0.059535201638936996 -0.6228832006454468</leafValues>
         </_>
         <_>
-          <internalNodes>0 -1 91 0.005488938186317682</internalNodes>
-          <leafValues>-0.09491856396198273 0.3288247883319855</leafValues>
+          <internalNodes>0 -1 165 -0.015914227813482285</internalNodes>
+          <leafValues>0.35314688086509705 -0.1243671178817749</leafValues>
         </_>
         <_>
-          <internalNodes>0 -1 6 -0.0015998783055692911</internalNodes>
-          <leafValues>0.27839264273643494 -0.09757719188928604</leafValues>
+          <internalNodes>0 -1 173 0.010291636921465397</internalNodes>
+          <leafValues>-0.1300055831670761 0.314582884311676</leafValues>
         </_>
         <_>
-          <internalNodes>0 -1 160 0.04745693504810333</internalNodes>
-          <leafValues>-0.04624224454164505 0.5617451071739197</leafValues>
-        </_>
-        <_>
-          <internalNodes>0 -1 160 -0.029528088867664337</internalNodes>
-          <leafValues>0.41019001603126526 -0.07246081531047821</leafValues>
-        </_>
-        <_>
-          <internalNodes>0 -1 31 0.011722085997462273</internalNodes>
-          <leafValues>-0.10790471732616425 0.24608737230300903</leafValues>
-        </_>
-        <_>
-          <internalNodes>0 -1 79 0.0002736818860284984</internalNodes>
-          <leafValues>0.06782620400190353 -0.45495134592056274</leafValues>
-        </_>
-        <_>
-          <internalNodes>0 -1 155 -0.01967446878552437</internalNodes>
-          <leafValues>0.507535994052887 -0.05899515748023987</leafValues>
-        </_>
-        <_>
-          <internalNodes>0 -1 216 0.022273672744631767</internalNodes>
-          <leafValues>-0.09469742327928543 0.29518547654151917</leafValues>
-        </_>
-        <_>
-          <internalNodes>0 -1 20 -0.003189565148204565</internalNodes>
-          <leafValues>0.32704222202301025 -0.0816257894039154</leafValues>
-        </_>
-        <_>
-          <internalNodes>0 -1 126 0.01229205634444952</internalNodes>
-          <leafValues>0.05110689625144005 -0.5492307543754578</leafValues>
-        </_>
-        <_>
-          <internalNodes>0 -1 99 -0.0038693821988999844</internalNodes>
-          <leafValues>0.2570860683917999 -0.11072873324155807</leafValues>
-        </_>
-        <_>
-          <internalNodes>0 -1 79 -0.0006067805807106197</internalNodes>
-          <leafValues>-0.5897640585899353 0.04884651303291321</leafValues>
-        </_>
-        <_>
-          <internalNodes>0 -1 158 -0.003997080493718386</internalNodes>
-          <leafValues>0.20287396013736725 -0.13039204478263855</leafValues>
-        </_>
-        <_>
-          <internalNodes>0 -1 183 -0.020450450479984283</internalNodes>
-          <leafValues>0.3548080623149872 -0.07753321528434753</leafValues>
-        </_>
-        <_>
-          <internalNodes>0 -1 152 -0.050414588302373886</internalNodes>
-          <leafValues>-0.7439274191856384 0.04411839693784714</leafValues>
-        </_>
-        <_>
-          <internalNodes>0 -1 165 -0.002493205713108182</internalNodes>
-          <leafValues>0.07688280940055847 -0.3305412530899048</leafValues>
-        </_>
-        <_>
-          <internalNodes>0 -1 138 -0.017704494297504425</internalNodes>
-          <leafValues>0.2207455039024353 -0.12701943516731262</leafValues>
-        </_>
-        <_>
-          <internalNodes>0 -1 85 -0.0017825127579271793</internalNodes>
-          <leafValues>0.2307201474905014 -0.11048846691846848</leafValues>
-        </_>
-        <_>
-          <internalNodes>0 -1 84 0.003555688541382551</internalNodes>
-          <leafValues>-0.07472093403339386 0.35426411032676697</leafValues>
-        </_>
-        <_>
-          <internalNodes>0 -1 35 -0.0005617752904072404</internalNodes>
-          <leafValues>0.18952089548110962 -0.14286857843399048</leafValues>
-        </_>
-        <_>
-          <internalNodes>0 -1 201 0.001661786693148315</internalNodes>
-          <leafValues>0.060659732669591904 -0.46287691593170166</leafValues>
-        </_>
-        <_>
-          <internalNodes>0 -1 135 -2.346422479604371e-05</internalNodes>
-          <leafValues>0.09839010238647461 -0.2502344250679016</leafValues>
-        </_>
-        <_>
-          <internalNodes>0 -1 148 0.004511031322181225</internalNodes>
-          <leafValues>-0.08230771124362946 0.33609598875045776</leafValues>
-        </_>
-        <_>
-          <internalNodes>0 -1 137 -0.01451575942337513</internalNodes>
-          <leafValues>0.18009571731090546 -0.12827187776565552</leafValues>
-        </_>
-        <_>
-          <internalNodes>0 -1 13 0.00102590536698699</internalNodes>
-          <leafValues>0.07500502467155457 -0.35396018624305725</leafValues>
+          <internalNodes>0 -1 15 -0.0010009118122979999</internalNodes>
+          <leafValues>-0.40076935291290283 0.10297814011573792</leafValues>
         </_>
       </weakClassifiers>
     </_>
     <!-- stage 12 -->
     <_>
-      <maxWeakCount>39</maxWeakCount>
-      <stageThreshold>-1.0546505451202393</stageThreshold>
+      <maxWeakCount>23</maxWeakCount>
+      <stageThreshold>-1.1938539743423462</stageThreshold>
       <weakClassifiers>
         <_>
-          <internalNodes>0 -1 36 -0.024203792214393616</internalNodes>
-          <leafValues>0.34446361660957336 -0.1675737500190735</leafValues>
+          <internalNodes>0 -1 7 0.007462536916136742</internalNodes>
+          <leafValues>-0.12285403162240982 0.42556679248809814</leafValues>
         </_>
         <_>
-          <internalNodes>0 -1 89 -0.0014648579526692629</internalNodes>
-          <leafValues>0.28560933470726013 -0.15153196454048157</leafValues>
+          <internalNodes>0 -1 84 0.0006325210561044514</internalNodes>
+          <leafValues>0.0736936703324318 -0.6983348727226257</leafValues>
         </_>
         <_>
-          <internalNodes>0 -1 60 0.0040784976445138454</internalNodes>
-          <leafValues>-0.18024848401546478 0.2328607589006424</leafValues>
+          <internalNodes>0 -1 210 0.013254532590508461</internalNodes>
+          <leafValues>-0.1581888347864151 0.3085850775241852</leafValues>
         </_>
         <_>
-          <internalNodes>0 -1 97 -0.004324277862906456</internalNodes>
-          <leafValues>-0.5908004641532898 0.06498698890209198</leafValues>
+          <internalNodes>0 -1 145 -0.002630799077451229</internalNodes>
+          <leafValues>0.2909109592437744 -0.17324557900428772</leafValues>
         </_>
         <_>
-          <internalNodes>0 -1 190 -0.01791657879948616</internalNodes>
-          <leafValues>0.2476244419813156 -0.14807891845703125</leafValues>
+          <internalNodes>0 -1 165 0.04972321167588234</internalNodes>
+          <leafValues>-0.05753961578011513 0.6855146884918213</leafValues>
         </_>
         <_>
-          <internalNodes>0 -1 205 0.018338235095143318</internalNodes>
-          <leafValues>-0.11344994604587555 0.29968681931495667</leafValues>
+          <internalNodes>0 -1 166 -0.017915137112140656</internalNodes>
+          <leafValues>0.3924524486064911 -0.10889610648155212</leafValues>
         </_>
         <_>
-          <internalNodes>0 -1 132 0.002934624906629324</internalNodes>
-          <leafValues>0.06251931190490723 -0.5671318769454956</leafValues>
+          <internalNodes>0 -1 47 0.0014632092788815498</internalNodes>
+          <leafValues>-0.23390325903892517 0.17857733368873596</leafValues>
         </_>
         <_>
-          <internalNodes>0 -1 206 -0.030568258836865425</internalNodes>
-          <leafValues>0.41397717595100403 -0.08425746113061905</leafValues>
+          <internalNodes>0 -1 187 0.02935180813074112</internalNodes>
+          <leafValues>-0.0856306180357933 0.44704142212867737</leafValues>
         </_>
         <_>
-          <internalNodes>0 -1 209 0.013893908821046352</internalNodes>
-          <leafValues>-0.11161613464355469 0.3431663513183594</leafValues>
+          <internalNodes>0 -1 159 -0.00427200086414814</internalNodes>
+          <leafValues>0.2899690568447113 -0.13960416615009308</leafValues>
         </_>
         <_>
-          <internalNodes>0 -1 151 -0.006560266949236393</internalNodes>
-          <leafValues>0.2782547175884247 -0.12002178281545639</leafValues>
+          <internalNodes>0 -1 110 -0.0018648705445230007</internalNodes>
+          <leafValues>-0.6577408909797668 0.062262240797281265</leafValues>
         </_>
         <_>
-          <internalNodes>0 -1 39 0.006133798509836197</internalNodes>
-          <leafValues>0.07641688734292984 -0.46770867705345154</leafValues>
+          <internalNodes>0 -1 215 -0.014718819409608841</internalNodes>
+          <leafValues>0.3027750253677368 -0.1446729302406311</leafValues>
         </_>
         <_>
-          <internalNodes>0 -1 63 -0.010086847469210625</internalNodes>
-          <leafValues>0.059689175337553024 -0.4847959578037262</leafValues>
+          <internalNodes>0 -1 128 -0.0290200337767601</internalNodes>
+          <leafValues>0.3191033601760864 -0.12510180473327637</leafValues>
         </_>
         <_>
-          <internalNodes>0 -1 134 -0.0067699444480240345</internalNodes>
-          <leafValues>0.19532610476016998 -0.16051720082759857</leafValues>
+          <internalNodes>0 -1 110 0.000683536403812468</internalNodes>
+          <leafValues>0.08138208836317062 -0.5397971868515015</leafValues>
         </_>
         <_>
-          <internalNodes>0 -1 77 -0.0018697784980759025</internalNodes>
-          <leafValues>0.4581204950809479 -0.06573589146137238</leafValues>
+          <internalNodes>0 -1 190 0.010964307934045792</internalNodes>
+          <leafValues>-0.12082785367965698 0.33411121368408203</leafValues>
         </_>
         <_>
-          <internalNodes>0 -1 88 -0.0018294292967766523</internalNodes>
-          <leafValues>-0.4410530626773834 0.07022365927696228</leafValues>
+          <internalNodes>0 -1 6 -0.0023686792701482773</internalNodes>
+          <leafValues>-0.5671241879463196 0.06916091591119766</leafValues>
         </_>
         <_>
-          <internalNodes>0 -1 139 0.02980720065534115</internalNodes>
-          <leafValues>-0.11606191098690033 0.2563630938529968</leafValues>
+          <internalNodes>0 -1 129 -0.015498427674174309</internalNodes>
+          <leafValues>0.21948906779289246 -0.17509245872497559</leafValues>
         </_>
         <_>
-          <internalNodes>0 -1 79 -0.00028185168048366904</internalNodes>
-          <leafValues>-0.40077924728393555 0.0742260068655014</leafValues>
+          <internalNodes>0 -1 59 -0.009800275787711143</internalNodes>
+          <leafValues>0.09014536440372467 -0.4502052068710327</leafValues>
         </_>
         <_>
-          <internalNodes>0 -1 107 -0.02019401453435421</internalNodes>
-          <leafValues>-0.6674206256866455 0.0365520641207695</leafValues>
+          <internalNodes>0 -1 108 -0.005846420302987099</internalNodes>
+          <leafValues>0.2985081374645233 -0.13313882052898407</leafValues>
         </_>
         <_>
-          <internalNodes>0 -1 82 -0.00184989208355546</internalNodes>
-          <leafValues>0.24590198695659637 -0.11525209993124008</leafValues>
+          <internalNodes>0 -1 194 -0.00619677547365427</internalNodes>
+          <leafValues>0.2693832516670227 -0.1465195268392563</leafValues>
         </_>
         <_>
-          <internalNodes>0 -1 66 0.01435929536819458</internalNodes>
-          <leafValues>-0.07864444702863693 0.3646797239780426</leafValues>
+          <internalNodes>0 -1 149 -0.04849393665790558</internalNodes>
+          <leafValues>-0.5879600048065186 0.07429277896881104</leafValues>
         </_>
         <_>
-          <internalNodes>0 -1 160 -0.007329919841140509</internalNodes>
-          <leafValues>0.24882590770721436 -0.13607032597064972</leafValues>
+          <internalNodes>0 -1 0 0.0004632890922948718</internalNodes>
+          <leafValues>0.07768353074789047 -0.47109895944595337</leafValues>
         </_>
         <_>
-          <internalNodes>0 -1 26 0.0014872869942337275</internalNodes>
-          <leafValues>0.0546635203063488 -0.5530512928962708</leafValues>
+          <internalNodes>0 -1 197 -0.012645261362195015</internalNodes>
+          <leafValues>0.313496857881546 -0.12568159401416779</leafValues>
         </_>
         <_>
-          <internalNodes>0 -1 83 -0.0010470413835719228</internalNodes>
-          <leafValues>0.22434969246387482 -0.13644950091838837</leafValues>
-        </_>
-        <_>
-          <internalNodes>0 -1 83 0.001178729347884655</internalNodes>
-          <leafValues>-0.11366958916187286 0.2525804936885834</leafValues>
-        </_>
-        <_>
-          <internalNodes>0 -1 171 -0.008385909721255302</internalNodes>
-          <leafValues>0.22308853268623352 -0.12413658201694489</leafValues>
-        </_>
-        <_>
-          <internalNodes>0 -1 37 0.03466635197401047</internalNodes>
-          <leafValues>-0.10294589400291443 0.28817370533943176</leafValues>
-        </_>
-        <_>
-          <internalNodes>0 -1 135 -0.027995292097330093</internalNodes>
-          <leafValues>-0.6819705367088318 0.04362761229276657</leafValues>
-        </_>
-        <_>
-          <internalNodes>0 -1 3 -0.00025517429457977414</internalNodes>
-          <leafValues>-0.47297346591949463 0.04940064251422882</leafValues>
-        </_>
-        <_>
-          <internalNodes>0 -1 19 -0.005784273147583008</internalNodes>
-          <leafValues>0.36606428027153015 -0.07528486847877502</leafValues>
-        </_>
-        <_>
-          <internalNodes>0 -1 67 -0.008491000160574913</internalNodes>
-          <leafValues>0.10342749208211899 -0.2470507174730301</leafValues>
-        </_>
-        <_>
-          <internalNodes>0 -1 191 -0.01713378354907036</internalNodes>
-          <leafValues>0.28195688128471375 -0.09491730481386185</leafValues>
-        </_>
-        <_>
-          <internalNodes>0 -1 188 -0.010994389653205872</internalNodes>
-          <leafValues>0.23289310932159424 -0.10628263652324677</leafValues>
-        </_>
-        <_>
-          <internalNodes>0 -1 185 -0.012371014803647995</internalNodes>
-          <leafValues>0.2277829349040985 -0.11120478808879852</leafValues>
-        </_>
-        <_>
-          <internalNodes>0 -1 177 -0.013217411935329437</internalNodes>
-          <leafValues>0.2872370183467865 -0.08797101676464081</leafValues>
-        </_>
-        <_>
-          <internalNodes>0 -1 208 -0.00631391815841198</internalNodes>
-          <leafValues>0.23566076159477234 -0.10859862715005875</leafValues>
-        </_>
-        <_>
-          <internalNodes>0 -1 78 -0.0005102336872369051</internalNodes>
-          <leafValues>-0.5534042119979858 0.05006509646773338</leafValues>
-        </_>
-        <_>
-          <internalNodes>0 -1 103 0.01327766664326191</internalNodes>
-          <leafValues>0.03262019157409668 -0.6579636335372925</leafValues>
-        </_>
-        <_>
-          <internalNodes>0 -1 198 0.004446439445018768</internalNodes>
-          <leafValues>-0.06341032683849335 0.4573507308959961</leafValues>
-        </_>
-        <_>
-          <internalNodes>0 -1 186 -0.01916627585887909</internalNodes>
-          <leafValues>0.27606940269470215 -0.0945308655500412</leafValues>
+          <internalNodes>0 -1 155 0.006669537164270878</internalNodes>
+          <leafValues>-0.12034766376018524 0.3044587969779968</leafValues>
         </_>
       </weakClassifiers>
     </_>
     <!-- stage 13 -->
     <_>
-      <maxWeakCount>44</maxWeakCount>
-      <stageThreshold>-1.1660196781158447</stageThreshold>
+      <maxWeakCount>28</maxWeakCount>
+      <stageThreshold>-1.2869093418121338</stageThreshold>
       <weakClassifiers>
         <_>
-          <internalNodes>0 -1 9 -0.0010944206733256578</internalNodes>
-          <leafValues>0.2589450478553772 -0.23678810894489288</leafValues>
+          <internalNodes>0 -1 118 -0.02073763497173786</internalNodes>
+          <leafValues>0.3687739074230194 -0.15406419336795807</leafValues>
         </_>
         <_>
-          <internalNodes>0 -1 29 0.010403767228126526</internalNodes>
-          <leafValues>-0.14029207825660706 0.31391817331314087</leafValues>
+          <internalNodes>0 -1 124 -0.007501691579818726</internalNodes>
+          <leafValues>0.3126673102378845 -0.17830953001976013</leafValues>
         </_>
         <_>
-          <internalNodes>0 -1 144 -0.002755857538431883</internalNodes>
-          <leafValues>-0.497424453496933 0.07273588329553604</leafValues>
+          <internalNodes>0 -1 52 0.003259570337831974</internalNodes>
+          <leafValues>-0.15459296107292175 0.3083120882511139</leafValues>
         </_>
         <_>
-          <internalNodes>0 -1 60 0.007674054708331823</internalNodes>
-          <leafValues>-0.135505810379982 0.2524530589580536</leafValues>
+          <internalNodes>0 -1 160 -0.025887636467814445</internalNodes>
+          <leafValues>0.5549705028533936 -0.0715300589799881</leafValues>
         </_>
         <_>
-          <internalNodes>0 -1 118 -0.007386174518615007</internalNodes>
-          <leafValues>0.20905525982379913 -0.17952190339565277</leafValues>
+          <internalNodes>0 -1 160 0.01843678206205368</internalNodes>
+          <leafValues>-0.07963545620441437 0.5343736410140991</leafValues>
         </_>
         <_>
-          <internalNodes>0 -1 106 -0.010933236218988895</internalNodes>
-          <leafValues>-0.6275449991226196 0.04991636797785759</leafValues>
+          <internalNodes>0 -1 136 0.0029626991599798203</internalNodes>
+          <leafValues>0.09831412881612778 -0.48894524574279785</leafValues>
         </_>
         <_>
-          <internalNodes>0 -1 95 -0.0029717041179537773</internalNodes>
-          <leafValues>0.27904659509658813 -0.1118636354804039</leafValues>
+          <internalNodes>0 -1 217 -0.026737112551927567</internalNodes>
+          <leafValues>0.2851833999156952 -0.15134906768798828</leafValues>
         </_>
         <_>
-          <internalNodes>0 -1 167 0.03736819326877594</internalNodes>
-          <leafValues>-0.06895044445991516 0.43811699748039246</leafValues>
+          <internalNodes>0 -1 69 -0.021103914827108383</internalNodes>
+          <leafValues>0.09853682667016983 -0.4551963806152344</leafValues>
         </_>
         <_>
-          <internalNodes>0 -1 0 -0.000457438116427511</internalNodes>
-          <leafValues>-0.3924643397331238 0.08059031516313553</leafValues>
+          <internalNodes>0 -1 134 -0.01689768210053444</internalNodes>
+          <leafValues>0.2665381133556366 -0.17191500961780548</leafValues>
         </_>
         <_>
-          <internalNodes>0 -1 3 0.00030822609551250935</internalNodes>
-          <leafValues>0.06112378463149071 -0.44787657260894775</leafValues>
+          <internalNodes>0 -1 155 -0.011006679385900497</internalNodes>
+          <leafValues>0.34071335196495056 -0.12681472301483154</leafValues>
         </_>
         <_>
-          <internalNodes>0 -1 46 -0.004468133207410574</internalNodes>
-          <leafValues>0.07760853320360184 -0.3517168164253235</leafValues>
+          <internalNodes>0 -1 165 0.026101164519786835</internalNodes>
+          <leafValues>-0.09810914099216461 0.492421418428421</leafValues>
         </_>
         <_>
-          <internalNodes>0 -1 204 -0.011431876569986343</internalNodes>
-          <leafValues>0.43443456292152405 -0.07436937838792801</leafValues>
+          <internalNodes>0 -1 98 -0.0031890259124338627</internalNodes>
+          <leafValues>0.3305426239967346 -0.1158050149679184</leafValues>
         </_>
         <_>
-          <internalNodes>0 -1 72 -0.009736481122672558</internalNodes>
-          <leafValues>0.2485061138868332 -0.1128750741481781</leafValues>
+          <internalNodes>0 -1 97 -0.0032515311613678932</internalNodes>
+          <leafValues>0.34185194969177246 -0.1342550367116928</leafValues>
         </_>
         <_>
-          <internalNodes>0 -1 76 0.0005035725189372897</internalNodes>
-          <leafValues>-0.10411220788955688 0.2737669050693512</leafValues>
+          <internalNodes>0 -1 184 0.022141363471746445</internalNodes>
+          <leafValues>-0.07996195554733276 0.5055403709411621</leafValues>
         </_>
         <_>
-          <internalNodes>0 -1 213 -0.006241426803171635</internalNodes>
-          <leafValues>0.23860004544258118 -0.1236136257648468</leafValues>
+          <internalNodes>0 -1 37 0.004885072819888592</internalNodes>
+          <leafValues>0.10450209677219391 -0.4056638777256012</leafValues>
         </_>
         <_>
-          <internalNodes>0 -1 112 -0.004349874332547188</internalNodes>
-          <leafValues>0.24453093111515045 -0.12188033014535904</leafValues>
+          <internalNodes>0 -1 160 -0.006028990261256695</internalNodes>
+          <leafValues>0.2517523169517517 -0.16211943328380585</leafValues>
         </_>
         <_>
-          <internalNodes>0 -1 18 0.0023275972343981266</internalNodes>
-          <leafValues>-0.07486535608768463 0.37473708391189575</leafValues>
+          <internalNodes>0 -1 37 -0.006359230261296034</internalNodes>
+          <leafValues>-0.4738125801086426 0.08027777075767517</leafValues>
         </_>
         <_>
-          <internalNodes>0 -1 207 0.027281176298856735</internalNodes>
-          <leafValues>-0.10037356615066528 0.35040149092674255</leafValues>
+          <internalNodes>0 -1 190 -0.013830028474330902</internalNodes>
+          <leafValues>0.27460137009620667 -0.13847821950912476</leafValues>
         </_>
         <_>
-          <internalNodes>0 -1 13 -0.0008326646639034152</internalNodes>
-          <leafValues>-0.5608769059181213 0.054035261273384094</leafValues>
+          <internalNodes>0 -1 60 0.011092888191342354</internalNodes>
+          <leafValues>0.08109869807958603 -0.5530471205711365</leafValues>
         </_>
         <_>
-          <internalNodes>0 -1 33 0.005417745094746351</internalNodes>
-          <leafValues>-0.16488777101039886 0.17412562668323517</leafValues>
+          <internalNodes>0 -1 131 0.001120563130825758</internalNodes>
+          <leafValues>0.08603955060243607 -0.3609978258609772</leafValues>
         </_>
         <_>
-          <internalNodes>0 -1 147 0.006738939322531223</internalNodes>
-          <leafValues>-0.07035351544618607 0.39447784423828125</leafValues>
+          <internalNodes>0 -1 65 0.00042509613558650017</internalNodes>
+          <leafValues>-0.24753381311893463 0.15870408713817596</leafValues>
         </_>
         <_>
-          <internalNodes>0 -1 111 -0.0030488367192447186</internalNodes>
-          <leafValues>-0.40295299887657166 0.07277321815490723</leafValues>
+          <internalNodes>0 -1 214 0.011113353073596954</internalNodes>
+          <leafValues>-0.10723832249641418 0.3441484868526459</leafValues>
         </_>
         <_>
-          <internalNodes>0 -1 76 -0.0006216070032678545</internalNodes>
-          <leafValues>0.22442469000816345 -0.1120392307639122</leafValues>
+          <internalNodes>0 -1 147 -0.005498871207237244</internalNodes>
+          <leafValues>0.2930857241153717 -0.11327541619539261</leafValues>
         </_>
         <_>
-          <internalNodes>0 -1 113 0.018468696624040604</internalNodes>
-          <leafValues>0.035926081240177155 -0.6876723170280457</leafValues>
+          <internalNodes>0 -1 167 -0.0073807258158922195</internalNodes>
+          <leafValues>0.285500705242157 -0.11694590747356415</leafValues>
         </_>
         <_>
-          <internalNodes>0 -1 192 -0.007733462378382683</internalNodes>
-          <leafValues>0.16876326501369476 -0.14758682250976562</leafValues>
+          <internalNodes>0 -1 186 -0.01303984597325325</internalNodes>
+          <leafValues>0.2853962779045105 -0.1154409795999527</leafValues>
         </_>
         <_>
-          <internalNodes>0 -1 53 0.06173200532793999</internalNodes>
-          <leafValues>-0.07316252589225769 0.39244866371154785</leafValues>
+          <internalNodes>0 -1 210 0.021098623052239418</internalNodes>
+          <leafValues>-0.10572116822004318 0.34649336338043213</leafValues>
         </_>
         <_>
-          <internalNodes>0 -1 125 -0.0026063041295856237</internalNodes>
-          <leafValues>0.2170991152524948 -0.11714934557676315</leafValues>
+          <internalNodes>0 -1 12 0.0013692710781469941</internalNodes>
+          <leafValues>0.05979154258966446 -0.6432490348815918</leafValues>
         </_>
         <_>
-          <internalNodes>0 -1 75 -0.26090651750564575</internalNodes>
-          <leafValues>0.12122953683137894 -0.23867645859718323</leafValues>
+          <internalNodes>0 -1 82 -0.0007738473359495401</internalNodes>
+          <leafValues>0.322412371635437 -0.11706562340259552</leafValues>
+        </_>
+      </weakClassifiers>
+    </_>
+    <!-- stage 14 -->
+    <_>
+      <maxWeakCount>28</maxWeakCount>
+      <stageThreshold>-1.1501935720443726</stageThreshold>
+      <weakClassifiers>
+        <_>
+          <internalNodes>0 -1 115 -0.007384621538221836</internalNodes>
+          <leafValues>0.3066186010837555 -0.2110304981470108</leafValues>
         </_>
         <_>
-          <internalNodes>0 -1 196 -0.0008823807584121823</internalNodes>
-          <leafValues>0.37239930033683777 -0.07983343303203583</leafValues>
+          <internalNodes>0 -1 28 -0.010104881599545479</internalNodes>
+          <leafValues>0.304946631193161 -0.1432574838399887</leafValues>
         </_>
         <_>
-          <internalNodes>0 -1 96 0.001574087655171752</internalNodes>
-          <leafValues>-0.09422075748443604 0.28732994198799133</leafValues>
+          <internalNodes>0 -1 85 -0.0005556849064305425</internalNodes>
+          <leafValues>-0.6790398955345154 0.06308528780937195</leafValues>
         </_>
         <_>
-          <internalNodes>0 -1 217 0.0311136394739151</internalNodes>
-          <leafValues>-0.03813965618610382 0.6385143399238586</leafValues>
+          <internalNodes>0 -1 65 0.00042565385228954256</internalNodes>
+          <leafValues>-0.2722057104110718 0.1482439488172531</leafValues>
         </_>
         <_>
-          <internalNodes>0 -1 195 0.0005722143105231225</internalNodes>
-          <leafValues>-0.08719566464424133 0.2879476249217987</leafValues>
+          <internalNodes>0 -1 191 0.029209952801465988</internalNodes>
+          <leafValues>-0.0951981246471405 0.4290652275085449</leafValues>
         </_>
         <_>
-          <internalNodes>0 -1 79 -0.0007150505552999675</internalNodes>
-          <leafValues>-0.7707875967025757 0.03683120384812355</leafValues>
+          <internalNodes>0 -1 122 -0.0027722136583179235</internalNodes>
+          <leafValues>0.2123255580663681 -0.2107214778661728</leafValues>
         </_>
         <_>
-          <internalNodes>0 -1 197 0.0017169869970530272</internalNodes>
-          <leafValues>-0.09547794610261917 0.2872038781642914</leafValues>
+          <internalNodes>0 -1 120 0.03901955112814903</internalNodes>
+          <leafValues>0.05682041123509407 -0.7565114498138428</leafValues>
         </_>
         <_>
-          <internalNodes>0 -1 101 -0.013458792120218277</internalNodes>
-          <leafValues>-0.7033001184463501 0.04044158756732941</leafValues>
+          <internalNodes>0 -1 62 0.004340787883847952</internalNodes>
+          <leafValues>0.0664268508553505 -0.5187869668006897</leafValues>
         </_>
         <_>
-          <internalNodes>0 -1 115 -0.002675026888027787</internalNodes>
-          <leafValues>0.1636696457862854 -0.16687917709350586</leafValues>
+          <internalNodes>0 -1 151 0.008892678655683994</internalNodes>
+          <leafValues>-0.11391954869031906 0.36967334151268005</leafValues>
         </_>
         <_>
-          <internalNodes>0 -1 79 0.0003029508807230741</internalNodes>
-          <leafValues>0.0554279126226902 -0.4858837127685547</leafValues>
+          <internalNodes>0 -1 14 -0.00089029356604442</internalNodes>
+          <leafValues>-0.630901038646698 0.05583721399307251</leafValues>
         </_>
         <_>
-          <internalNodes>0 -1 89 0.0010359742445871234</internalNodes>
-          <leafValues>-0.0933985710144043 0.3052118718624115</leafValues>
+          <internalNodes>0 -1 166 0.0740383192896843</internalNodes>
+          <leafValues>-0.047073714435100555 0.783607006072998</leafValues>
         </_>
         <_>
-          <internalNodes>0 -1 81 0.0016592799220234156</internalNodes>
-          <leafValues>-0.09579158574342728 0.297660231590271</leafValues>
+          <internalNodes>0 -1 163 -0.08785925805568695</internalNodes>
+          <leafValues>-0.7030436396598816 0.052944619208574295</leafValues>
         </_>
         <_>
-          <internalNodes>0 -1 164 -0.06271250545978546</internalNodes>
-          <leafValues>-0.415707528591156 0.06414353102445602</leafValues>
+          <internalNodes>0 -1 63 0.034387074410915375</internalNodes>
+          <leafValues>0.05002976953983307 -0.6011518836021423</leafValues>
         </_>
         <_>
-          <internalNodes>0 -1 163 0.022966012358665466</internalNodes>
-          <leafValues>-0.07367433607578278 0.3539465069770813</leafValues>
+          <internalNodes>0 -1 176 -0.007985062897205353</internalNodes>
+          <leafValues>0.24234351515769958 -0.13905130326747894</leafValues>
         </_>
         <_>
-          <internalNodes>0 -1 10 -0.0013802084140479565</internalNodes>
-          <leafValues>-0.6326640248298645 0.04643397405743599</leafValues>
+          <internalNodes>0 -1 88 0.0019299776758998632</internalNodes>
+          <leafValues>0.057438869029283524 -0.5659390687942505</leafValues>
         </_>
         <_>
-          <internalNodes>0 -1 21 0.002029568422585726</internalNodes>
-          <leafValues>0.07480237632989883 -0.31439271569252014</leafValues>
+          <internalNodes>0 -1 90 -0.0013428208185359836</internalNodes>
+          <leafValues>0.2698034644126892 -0.12907618284225464</leafValues>
         </_>
         <_>
-          <internalNodes>0 -1 40 0.001837781397625804</internalNodes>
-          <leafValues>-0.1435445100069046 0.18388807773590088</leafValues>
+          <internalNodes>0 -1 221 -0.06874091923236847</internalNodes>
+          <leafValues>-0.4791222810745239 0.06572584807872772</leafValues>
+        </_>
+        <_>
+          <internalNodes>0 -1 114 0.0069077350199222565</internalNodes>
+          <leafValues>-0.08030011504888535 0.4320893883705139</leafValues>
+        </_>
+        <_>
+          <internalNodes>0 -1 178 -0.013426808640360832</internalNodes>
+          <leafValues>0.312201589345932 -0.09961865842342377</leafValues>
+        </_>
+        <_>
+          <internalNodes>0 -1 77 -0.0068491739220917225</internalNodes>
+          <leafValues>0.2866164445877075 -0.15556325018405914</leafValues>
+        </_>
+        <_>
+          <internalNodes>0 -1 13 0.0008323857327923179</internalNodes>
+          <leafValues>0.07381072640419006 -0.46935445070266724</leafValues>
+        </_>
+        <_>
+          <internalNodes>0 -1 50 -0.021415287628769875</internalNodes>
+          <leafValues>-0.48666277527809143 0.06602966040372849</leafValues>
+        </_>
+        <_>
+          <internalNodes>0 -1 100 -0.0042492724023759365</internalNodes>
+          <leafValues>-0.5396913290023804 0.055857472121715546</leafValues>
+        </_>
+        <_>
+          <internalNodes>0 -1 208 0.015179320238530636</internalNodes>
+          <leafValues>-0.08269854635000229 0.4121491014957428</leafValues>
+        </_>
+        <_>
+          <internalNodes>0 -1 173 -0.004695413168519735</internalNodes>
+          <leafValues>0.21793107688426971 -0.14421331882476807</leafValues>
+        </_>
+        <_>
+          <internalNodes>0 -1 58 -0.0036803698167204857</internalNodes>
+          <leafValues>0.09345592558383942 -0.3487716019153595</leafValues>
+        </_>
+        <_>
+          <internalNodes>0 -1 92 -0.0020302440971136093</internalNodes>
+          <leafValues>0.2805998623371124 -0.12588618695735931</leafValues>
+        </_>
+        <_>
+          <internalNodes>0 -1 5 -0.0001452750584576279</internalNodes>
+          <leafValues>-0.25393038988113403 0.12627221643924713</leafValues>
+        </_>
+      </weakClassifiers>
+    </_>
+    <!-- stage 15 -->
+    <_>
+      <maxWeakCount>25</maxWeakCount>
+      <stageThreshold>-1.1614428758621216</stageThreshold>
+      <weakClassifiers>
+        <_>
+          <internalNodes>0 -1 144 -0.0040779029950499535</internalNodes>
+          <leafValues>0.14754264056682587 -0.40296706557273865</leafValues>
+        </_>
+        <_>
+          <internalNodes>0 -1 116 -0.02880263514816761</internalNodes>
+          <leafValues>0.47724276781082153 -0.1271747499704361</leafValues>
+        </_>
+        <_>
+          <internalNodes>0 -1 2 0.00044615427032113075</internalNodes>
+          <leafValues>0.08002627640962601 -0.7164260745048523</leafValues>
+        </_>
+        <_>
+          <internalNodes>0 -1 198 -0.013630297034978867</internalNodes>
+          <leafValues>0.30593207478523254 -0.18474270403385162</leafValues>
+        </_>
+        <_>
+          <internalNodes>0 -1 18 -0.007399038411676884</internalNodes>
+          <leafValues>0.28376442193984985 -0.17596067488193512</leafValues>
+        </_>
+        <_>
+          <internalNodes>0 -1 1 0.00021727700368501246</internalNodes>
+          <leafValues>0.09241322427988052 -0.4433886706829071</leafValues>
+        </_>
+        <_>
+          <internalNodes>0 -1 185 -0.01942354440689087</internalNodes>
+          <leafValues>0.3781285881996155 -0.12161610275506973</leafValues>
+        </_>
+        <_>
+          <internalNodes>0 -1 168 0.009997356683015823</internalNodes>
+          <leafValues>-0.13142138719558716 0.3699609339237213</leafValues>
+        </_>
+        <_>
+          <internalNodes>0 -1 0 -0.00048477959353476763</internalNodes>
+          <leafValues>-0.4707229435443878 0.08019764721393585</leafValues>
+        </_>
+        <_>
+          <internalNodes>0 -1 26 0.006896677426993847</internalNodes>
+          <leafValues>0.05856940895318985 -0.5908194184303284</leafValues>
+        </_>
+        <_>
+          <internalNodes>0 -1 220 0.03141404315829277</internalNodes>
+          <leafValues>-0.0847274512052536 0.46604403853416443</leafValues>
+        </_>
+        <_>
+          <internalNodes>0 -1 140 -0.0020493497140705585</internalNodes>
+          <leafValues>0.2954421043395996 -0.10971680283546448</leafValues>
+        </_>
+        <_>
+          <internalNodes>0 -1 180 0.04911597818136215</internalNodes>
+          <leafValues>-0.05816159397363663 0.5522372722625732</leafValues>
+        </_>
+        <_>
+          <internalNodes>0 -1 76 0.0014011119492352009</internalNodes>
+          <leafValues>0.06749988347291946 -0.5141296982765198</leafValues>
+        </_>
+        <_>
+          <internalNodes>0 -1 20 0.00243129744194448</internalNodes>
+          <leafValues>0.08177178353071213 -0.36816680431365967</leafValues>
+        </_>
+        <_>
+          <internalNodes>0 -1 168 -0.005372464656829834</internalNodes>
+          <leafValues>0.22571194171905518 -0.14986799657344818</leafValues>
+        </_>
+        <_>
+          <internalNodes>0 -1 12 -0.0013072320725768805</internalNodes>
+          <leafValues>-0.6208528876304626 0.055930718779563904</leafValues>
+        </_>
+        <_>
+          <internalNodes>0 -1 148 -0.008057958446443081</internalNodes>
+          <leafValues>0.34050169587135315 -0.10301634669303894</leafValues>
+        </_>
+        <_>
+          <internalNodes>0 -1 143 -0.002971348352730274</internalNodes>
+          <leafValues>0.23185478150844574 -0.13417255878448486</leafValues>
+        </_>
+        <_>
+          <internalNodes>0 -1 211 -0.022573238238692284</internalNodes>
+          <leafValues>0.3519417345523834 -0.09473657608032227</leafValues>
+        </_>
+        <_>
+          <internalNodes>0 -1 209 0.01837860979139805</internalNodes>
+          <leafValues>-0.08521551638841629 0.43514806032180786</leafValues>
+        </_>
+        <_>
+          <internalNodes>0 -1 99 -0.007427523843944073</internalNodes>
+          <leafValues>-0.7847063541412354 0.04951222240924835</leafValues>
+        </_>
+        <_>
+          <internalNodes>0 -1 203 -0.0007312264060601592</internalNodes>
+          <leafValues>-0.41071680188179016 0.061227623373270035</leafValues>
+        </_>
+        <_>
+          <internalNodes>0 -1 135 -0.0043989201076328754</internalNodes>
+          <leafValues>0.16935279965400696 -0.16123345494270325</leafValues>
+        </_>
+        <_>
+          <internalNodes>0 -1 146 0.002752148313447833</internalNodes>
+          <leafValues>-0.12837502360343933 0.2372848391532898</leafValues>
+        </_>
+      </weakClassifiers>
+    </_>
+    <!-- stage 16 -->
+    <_>
+      <maxWeakCount>27</maxWeakCount>
+      <stageThreshold>-1.1052069664001465</stageThreshold>
+      <weakClassifiers>
+        <_>
+          <internalNodes>0 -1 191 -0.04221150651574135</internalNodes>
+          <leafValues>0.6293712854385376 -0.06632257252931595</leafValues>
+        </_>
+        <_>
+          <internalNodes>0 -1 151 -0.00926535576581955</internalNodes>
+          <leafValues>0.3757680356502533 -0.11453096568584442</leafValues>
+        </_>
+        <_>
+          <internalNodes>0 -1 128 -0.012741504237055779</internalNodes>
+          <leafValues>0.2227165848016739 -0.19206997752189636</leafValues>
+        </_>
+        <_>
+          <internalNodes>0 -1 192 -0.010298579931259155</internalNodes>
+          <leafValues>0.2670733630657196 -0.14565779268741608</leafValues>
+        </_>
+        <_>
+          <internalNodes>0 -1 11 -0.0003210612921975553</internalNodes>
+          <leafValues>0.15954694151878357 -0.2325175702571869</leafValues>
+        </_>
+        <_>
+          <internalNodes>0 -1 159 -0.004972823895514011</internalNodes>
+          <leafValues>0.2814103960990906 -0.1353800743818283</leafValues>
+        </_>
+        <_>
+          <internalNodes>0 -1 75 0.0017008822178468108</internalNodes>
+          <leafValues>-0.23818016052246094 0.15640221536159515</leafValues>
+        </_>
+        <_>
+          <internalNodes>0 -1 24 0.0021026278845965862</internalNodes>
+          <leafValues>0.05393460765480995 -0.6745507717132568</leafValues>
+        </_>
+        <_>
+          <internalNodes>0 -1 213 0.011308813467621803</internalNodes>
+          <leafValues>-0.13340583443641663 0.30628371238708496</leafValues>
+        </_>
+        <_>
+          <internalNodes>0 -1 112 0.009173586964607239</internalNodes>
+          <leafValues>-0.10871881991624832 0.30526742339134216</leafValues>
+        </_>
+        <_>
+          <internalNodes>0 -1 152 -0.007007381413131952</internalNodes>
+          <leafValues>0.3121837079524994 -0.10295187681913376</leafValues>
+        </_>
+        <_>
+          <internalNodes>0 -1 175 -0.007368574850261211</internalNodes>
+          <leafValues>0.2934538424015045 -0.13804341852664948</leafValues>
+        </_>
+        <_>
+          <internalNodes>0 -1 125 -0.010659653693437576</internalNodes>
+          <leafValues>-0.48823028802871704 0.07123173773288727</leafValues>
+        </_>
+        <_>
+          <internalNodes>0 -1 190 -0.03606189787387848</internalNodes>
+          <leafValues>0.4309607148170471 -0.08090725541114807</leafValues>
+        </_>
+        <_>
+          <internalNodes>0 -1 185 0.02572472020983696</internalNodes>
+          <leafValues>-0.08793958276510239 0.43277275562286377</leafValues>
+        </_>
+        <_>
+          <internalNodes>0 -1 138 -0.06885236501693726</internalNodes>
+          <leafValues>0.23808953166007996 -0.1400500237941742</leafValues>
+        </_>
+        <_>
+          <internalNodes>0 -1 59 -0.012407200410962105</internalNodes>
+          <leafValues>0.08476648479700089 -0.4432377517223358</leafValues>
+        </_>
+        <_>
+          <internalNodes>0 -1 57 0.0021419492550194263</internalNodes>
+          <leafValues>-0.12993450462818146 0.2929415702819824</leafValues>
+        </_>
+        <_>
+          <internalNodes>0 -1 85 0.0006412402726709843</internalNodes>
+          <leafValues>0.04656623303890228 -0.77581387758255</leafValues>
+        </_>
+        <_>
+          <internalNodes>0 -1 46 0.003886425867676735</internalNodes>
+          <leafValues>-0.09041517227888107 0.38726454973220825</leafValues>
+        </_>
+        <_>
+          <internalNodes>0 -1 181 -0.006722206249833107</internalNodes>
+          <leafValues>0.25876733660697937 -0.11618459224700928</leafValues>
+        </_>
+        <_>
+          <internalNodes>0 -1 84 -0.0006027430645190179</internalNodes>
+          <leafValues>-0.6151024103164673 0.048064444214105606</leafValues>
+        </_>
+        <_>
+          <internalNodes>0 -1 162 0.01513073593378067</internalNodes>
+          <leafValues>-0.09224697202444077 0.34842485189437866</leafValues>
+        </_>
+        <_>
+          <internalNodes>0 -1 162 -0.016592513769865036</internalNodes>
+          <leafValues>0.40052470564842224 -0.08002126961946487</leafValues>
+        </_>
+        <_>
+          <internalNodes>0 -1 39 -0.021479660645127296</internalNodes>
+          <leafValues>-0.4740770757198334 0.06896957755088806</leafValues>
+        </_>
+        <_>
+          <internalNodes>0 -1 36 -0.000108268104668241</internalNodes>
+          <leafValues>0.18743354082107544 -0.17165528237819672</leafValues>
+        </_>
+        <_>
+          <internalNodes>0 -1 20 0.0038664578460156918</internalNodes>
+          <leafValues>0.058212216943502426 -0.4909036159515381</leafValues>
+        </_>
+      </weakClassifiers>
+    </_>
+    <!-- stage 17 -->
+    <_>
+      <maxWeakCount>29</maxWeakCount>
+      <stageThreshold>-1.0970611572265625</stageThreshold>
+      <weakClassifiers>
+        <_>
+          <internalNodes>0 -1 116 -0.014492549002170563</internalNodes>
+          <leafValues>0.3148813247680664 -0.16905757784843445</leafValues>
+        </_>
+        <_>
+          <internalNodes>0 -1 52 0.0004265202733222395</internalNodes>
+          <leafValues>-0.27731043100357056 0.18901553750038147</leafValues>
+        </_>
+        <_>
+          <internalNodes>0 -1 3 -0.0012447598855942488</internalNodes>
+          <leafValues>0.34088796377182007 -0.1339745968580246</leafValues>
+        </_>
+        <_>
+          <internalNodes>0 -1 212 0.031342167407274246</internalNodes>
+          <leafValues>-0.09562726318836212 0.4477061927318573</leafValues>
+        </_>
+        <_>
+          <internalNodes>0 -1 204 -0.004163023550063372</internalNodes>
+          <leafValues>0.4389149248600006 -0.09331165254116058</leafValues>
+        </_>
+        <_>
+          <internalNodes>0 -1 196 -0.013735447078943253</internalNodes>
+          <leafValues>0.26837897300720215 -0.14877896010875702</leafValues>
+        </_>
+        <_>
+          <internalNodes>0 -1 160 0.007786514237523079</internalNodes>
+          <leafValues>-0.1207684576511383 0.4369930028915405</leafValues>
+        </_>
+        <_>
+          <internalNodes>0 -1 201 0.0021240846253931522</internalNodes>
+          <leafValues>-0.09929053485393524 0.3964060842990875</leafValues>
+        </_>
+        <_>
+          <internalNodes>0 -1 80 -0.15768826007843018</internalNodes>
+          <leafValues>0.10499806702136993 -0.3700356185436249</leafValues>
+        </_>
+        <_>
+          <internalNodes>0 -1 94 -0.0013562358217313886</internalNodes>
+          <leafValues>0.2651060223579407 -0.13851845264434814</leafValues>
+        </_>
+        <_>
+          <internalNodes>0 -1 176 -0.015311524271965027</internalNodes>
+          <leafValues>0.35611727833747864 -0.09620729088783264</leafValues>
+        </_>
+        <_>
+          <internalNodes>0 -1 16 0.0033405194990336895</internalNodes>
+          <leafValues>0.08653800934553146 -0.4117238223552704</leafValues>
+        </_>
+        <_>
+          <internalNodes>0 -1 201 -0.003053040709346533</internalNodes>
+          <leafValues>0.41630828380584717 -0.07947744429111481</leafValues>
+        </_>
+        <_>
+          <internalNodes>0 -1 131 0.0012350687757134438</internalNodes>
+          <leafValues>0.08189708739519119 -0.3960484564304352</leafValues>
+        </_>
+        <_>
+          <internalNodes>0 -1 160 -0.002464023884385824</internalNodes>
+          <leafValues>0.18501682579517365 -0.19121792912483215</leafValues>
+        </_>
+        <_>
+          <internalNodes>0 -1 148 -0.005323509685695171</internalNodes>
+          <leafValues>0.28599250316619873 -0.14034725725650787</leafValues>
+        </_>
+        <_>
+          <internalNodes>0 -1 117 0.0349111333489418</internalNodes>
+          <leafValues>0.04607541859149933 -0.7697916626930237</leafValues>
+        </_>
+        <_>
+          <internalNodes>0 -1 4 -0.0012072400422766805</internalNodes>
+          <leafValues>0.33570411801338196 -0.11074109375476837</leafValues>
+        </_>
+        <_>
+          <internalNodes>0 -1 189 -0.010709773749113083</internalNodes>
+          <leafValues>0.29266682267189026 -0.11112361401319504</leafValues>
+        </_>
+        <_>
+          <internalNodes>0 -1 127 -0.03458291292190552</internalNodes>
+          <leafValues>0.33076485991477966 -0.09814631938934326</leafValues>
+        </_>
+        <_>
+          <internalNodes>0 -1 139 -0.0009408443584106863</internalNodes>
+          <leafValues>0.22364561259746552 -0.14070530235767365</leafValues>
+        </_>
+        <_>
+          <internalNodes>0 -1 61 0.005379094276577234</internalNodes>
+          <leafValues>-0.09348993748426437 0.33224815130233765</leafValues>
+        </_>
+        <_>
+          <internalNodes>0 -1 170 -0.010135007090866566</internalNodes>
+          <leafValues>0.2756975591182709 -0.14943017065525055</leafValues>
+        </_>
+        <_>
+          <internalNodes>0 -1 187 -0.015246125869452953</internalNodes>
+          <leafValues>0.31604066491127014 -0.09143101423978806</leafValues>
+        </_>
+        <_>
+          <internalNodes>0 -1 2 -0.00044373481068760157</internalNodes>
+          <leafValues>-0.7262657284736633 0.04214972257614136</leafValues>
+        </_>
+        <_>
+          <internalNodes>0 -1 65 0.004797389730811119</internalNodes>
+          <leafValues>-0.1426367312669754 0.21222469210624695</leafValues>
+        </_>
+        <_>
+          <internalNodes>0 -1 162 0.00492728129029274</internalNodes>
+          <leafValues>-0.1383066475391388 0.26911017298698425</leafValues>
+        </_>
+        <_>
+          <internalNodes>0 -1 49 0.002562739420682192</internalNodes>
+          <leafValues>0.07080113142728806 -0.4647245407104492</leafValues>
+        </_>
+        <_>
+          <internalNodes>0 -1 137 -0.032494187355041504</internalNodes>
+          <leafValues>0.21002519130706787 -0.1625211238861084</leafValues>
+        </_>
+      </weakClassifiers>
+    </_>
+    <!-- stage 18 -->
+    <_>
+      <maxWeakCount>34</maxWeakCount>
+      <stageThreshold>-1.1597574949264526</stageThreshold>
+      <weakClassifiers>
+        <_>
+          <internalNodes>0 -1 180 0.04372790455818176</internalNodes>
+          <leafValues>-0.07272224873304367 0.6768110394477844</leafValues>
+        </_>
+        <_>
+          <internalNodes>0 -1 75 0.005481514148414135</internalNodes>
+          <leafValues>-0.21964897215366364 0.2335827499628067</leafValues>
+        </_>
+        <_>
+          <internalNodes>0 -1 179 0.030799467116594315</internalNodes>
+          <leafValues>-0.09415538609027863 0.490591824054718</leafValues>
+        </_>
+        <_>
+          <internalNodes>0 -1 115 -0.012078138068318367</internalNodes>
+          <leafValues>0.2858200967311859 -0.14193490147590637</leafValues>
+        </_>
+        <_>
+          <internalNodes>0 -1 158 -0.02874629572033882</internalNodes>
+          <leafValues>0.4599517285823822 -0.08108186721801758</leafValues>
+        </_>
+        <_>
+          <internalNodes>0 -1 33 0.04623609408736229</internalNodes>
+          <leafValues>-0.10472368448972702 0.3394230902194977</leafValues>
+        </_>
+        <_>
+          <internalNodes>0 -1 19 -0.0029003098607063293</internalNodes>
+          <leafValues>0.36336472630500793 -0.09325911849737167</leafValues>
+        </_>
+        <_>
+          <internalNodes>0 -1 188 -0.015748439356684685</internalNodes>
+          <leafValues>0.3570164442062378 -0.08998850733041763</leafValues>
+        </_>
+        <_>
+          <internalNodes>0 -1 205 -0.0019630813039839268</internalNodes>
+          <leafValues>-0.5415701270103455 0.0657343715429306</leafValues>
+        </_>
+        <_>
+          <internalNodes>0 -1 203 -0.0011169544886797667</internalNodes>
+          <leafValues>-0.539094090461731 0.052456989884376526</leafValues>
+        </_>
+        <_>
+          <internalNodes>0 -1 5 2.1560419554589316e-05</internalNodes>
+          <leafValues>-0.2149113118648529 0.1362902969121933</leafValues>
+        </_>
+        <_>
+          <internalNodes>0 -1 142 -0.0031012529507279396</internalNodes>
+          <leafValues>0.22359593212604523 -0.12868154048919678</leafValues>
+        </_>
+        <_>
+          <internalNodes>0 -1 169 -0.07799479365348816</internalNodes>
+          <leafValues>-0.5326473712921143 0.06695270538330078</leafValues>
+        </_>
+        <_>
+          <internalNodes>0 -1 190 -0.019666582345962524</internalNodes>
+          <leafValues>0.28626322746276855 -0.11548875272274017</leafValues>
+        </_>
+        <_>
+          <internalNodes>0 -1 111 0.0009487137431278825</internalNodes>
+          <leafValues>0.09537914395332336 -0.305025190114975</leafValues>
+        </_>
+        <_>
+          <internalNodes>0 -1 183 0.023276161402463913</internalNodes>
+          <leafValues>-0.08632805943489075 0.3504386842250824</leafValues>
+        </_>
+        <_>
+          <internalNodes>0 -1 163 -0.06808894872665405</internalNodes>
+          <leafValues>-0.6396222114562988 0.050006601959466934</leafValues>
+        </_>
+        <_>
+          <internalNodes>0 -1 206 0.010212372988462448</internalNodes>
+          <leafValues>-0.08998113125562668 0.39196476340293884</leafValues>
+        </_>
+        <_>
+          <internalNodes>0 -1 154 0.05738670378923416</internalNodes>
+          <leafValues>0.0373200960457325 -0.8322181701660156</leafValues>
+        </_>
+        <_>
+          <internalNodes>0 -1 90 -0.0023016827180981636</internalNodes>
+          <leafValues>0.2524756193161011 -0.10438686609268188</leafValues>
+        </_>
+        <_>
+          <internalNodes>0 -1 104 -0.013309067115187645</internalNodes>
+          <leafValues>-0.6312792897224426 0.04494785889983177</leafValues>
+        </_>
+        <_>
+          <internalNodes>0 -1 141 -0.0029334002174437046</internalNodes>
+          <leafValues>0.23284733295440674 -0.11529477685689926</leafValues>
+        </_>
+        <_>
+          <internalNodes>0 -1 183 -0.01267538033425808</internalNodes>
+          <leafValues>0.26973897218704224 -0.10101492702960968</leafValues>
+        </_>
+        <_>
+          <internalNodes>0 -1 113 0.008734259754419327</internalNodes>
+          <leafValues>-0.05891776829957962 0.46436604857444763</leafValues>
+        </_>
+        <_>
+          <internalNodes>0 -1 186 -0.024891208857297897</internalNodes>
+          <leafValues>0.32985520362854004 -0.07624703645706177</leafValues>
+        </_>
+        <_>
+          <internalNodes>0 -1 164 -0.010013040155172348</internalNodes>
+          <leafValues>0.09563571959733963 -0.2926912009716034</leafValues>
+        </_>
+        <_>
+          <internalNodes>0 -1 136 0.0002116717369062826</internalNodes>
+          <leafValues>0.09260193258523941 -0.27707430720329285</leafValues>
+        </_>
+        <_>
+          <internalNodes>0 -1 201 0.004172372631728649</internalNodes>
+          <leafValues>-0.06398843228816986 0.42849504947662354</leafValues>
+        </_>
+        <_>
+          <internalNodes>0 -1 14 0.00160130113363266</internalNodes>
+          <leafValues>0.06084080785512924 -0.4662477672100067</leafValues>
+        </_>
+        <_>
+          <internalNodes>0 -1 67 -0.004130837973207235</internalNodes>
+          <leafValues>0.20342330634593964 -0.1307050883769989</leafValues>
+        </_>
+        <_>
+          <internalNodes>0 -1 216 0.07225126028060913</internalNodes>
+          <leafValues>-0.05902399495244026 0.43767374753952026</leafValues>
+        </_>
+        <_>
+          <internalNodes>0 -1 121 -0.002350544324144721</internalNodes>
+          <leafValues>0.21427881717681885 -0.12331347912549973</leafValues>
+        </_>
+        <_>
+          <internalNodes>0 -1 65 0.007687648758292198</internalNodes>
+          <leafValues>-0.10869801789522171 0.24992261826992035</leafValues>
+        </_>
+        <_>
+          <internalNodes>0 -1 9 0.0014876695349812508</internalNodes>
+          <leafValues>-0.11197362095117569 0.23412206768989563</leafValues>
+        </_>
+      </weakClassifiers>
+    </_>
+    <!-- stage 19 -->
+    <_>
+      <maxWeakCount>33</maxWeakCount>
+      <stageThreshold>-1.1203664541244507</stageThreshold>
+      <weakClassifiers>
+        <_>
+          <internalNodes>0 -1 114 -0.0019126085098832846</internalNodes>
+          <leafValues>0.19564983248710632 -0.21309304237365723</leafValues>
+        </_>
+        <_>
+          <internalNodes>0 -1 166 0.0345054529607296</internalNodes>
+          <leafValues>-0.0832955539226532 0.505694568157196</leafValues>
+        </_>
+        <_>
+          <internalNodes>0 -1 116 -0.015058893710374832</internalNodes>
+          <leafValues>0.2591423988342285 -0.14822790026664734</leafValues>
+        </_>
+        <_>
+          <internalNodes>0 -1 155 -0.02318185567855835</internalNodes>
+          <leafValues>0.38698863983154297 -0.08745382726192474</leafValues>
+        </_>
+        <_>
+          <internalNodes>0 -1 48 0.0012151001719757915</internalNodes>
+          <leafValues>-0.2332373559474945 0.14601542055606842</leafValues>
+        </_>
+        <_>
+          <internalNodes>0 -1 106 -0.010081569664180279</internalNodes>
+          <leafValues>-0.631556510925293 0.04883595556020737</leafValues>
+        </_>
+        <_>
+          <internalNodes>0 -1 17 -0.005443626083433628</internalNodes>
+          <leafValues>0.4423709809780121 -0.07943673431873322</leafValues>
+        </_>
+        <_>
+          <internalNodes>0 -1 55 0.006077639292925596</internalNodes>
+          <leafValues>0.06939653307199478 -0.4929294288158417</leafValues>
+        </_>
+        <_>
+          <internalNodes>0 -1 34 0.012385008856654167</internalNodes>
+          <leafValues>-0.1358037143945694 0.25286930799484253</leafValues>
+        </_>
+        <_>
+          <internalNodes>0 -1 196 -0.04452461004257202</internalNodes>
+          <leafValues>0.4269295036792755 -0.08047426491975784</leafValues>
+        </_>
+        <_>
+          <internalNodes>0 -1 153 -0.005689600016921759</internalNodes>
+          <leafValues>0.2659120559692383 -0.11293195188045502</leafValues>
+        </_>
+        <_>
+          <internalNodes>0 -1 110 0.001103270798921585</internalNodes>
+          <leafValues>0.048220328986644745 -0.6134530305862427</leafValues>
+        </_>
+        <_>
+          <internalNodes>0 -1 131 0.0005839799996465445</internalNodes>
+          <leafValues>0.08782391995191574 -0.30799421668052673</leafValues>
+        </_>
+        <_>
+          <internalNodes>0 -1 157 -0.10110858082771301</internalNodes>
+          <leafValues>-0.588557243347168 0.045665573328733444</leafValues>
+        </_>
+        <_>
+          <internalNodes>0 -1 148 -0.010681753978133202</internalNodes>
+          <leafValues>0.31329065561294556 -0.09303363412618637</leafValues>
+        </_>
+        <_>
+          <internalNodes>0 -1 10 -0.009327741339802742</internalNodes>
+          <leafValues>-0.5438333749771118 0.050917383283376694</leafValues>
+        </_>
+        <_>
+          <internalNodes>0 -1 83 -0.000956754432991147</internalNodes>
+          <leafValues>0.2767837941646576 -0.10451586544513702</leafValues>
+        </_>
+        <_>
+          <internalNodes>0 -1 130 0.0032771951518952847</internalNodes>
+          <leafValues>0.0889906957745552 -0.30426540970802307</leafValues>
+        </_>
+        <_>
+          <internalNodes>0 -1 156 -0.0044306619092822075</internalNodes>
+          <leafValues>0.1804562360048294 -0.14140015840530396</leafValues>
+        </_>
+        <_>
+          <internalNodes>0 -1 172 0.01140608824789524</internalNodes>
+          <leafValues>-0.08085691183805466 0.3962779641151428</leafValues>
+        </_>
+        <_>
+          <internalNodes>0 -1 84 0.0004613589553628117</internalNodes>
+          <leafValues>0.052148520946502686 -0.5405027270317078</leafValues>
+        </_>
+        <_>
+          <internalNodes>0 -1 40 -0.052446119487285614</internalNodes>
+          <leafValues>-0.7411074638366699 0.030406350269913673</leafValues>
+        </_>
+        <_>
+          <internalNodes>0 -1 132 -0.01599282957613468</internalNodes>
+          <leafValues>0.21040423214435577 -0.12046942859888077</leafValues>
+        </_>
+        <_>
+          <internalNodes>0 -1 219 0.01970314420759678</internalNodes>
+          <leafValues>-0.12465186417102814 0.2529298663139343</leafValues>
+        </_>
+        <_>
+          <internalNodes>0 -1 31 0.010382511653006077</internalNodes>
+          <leafValues>-0.13030783832073212 0.20349086821079254</leafValues>
+        </_>
+        <_>
+          <internalNodes>0 -1 136 -0.017357684671878815</internalNodes>
+          <leafValues>-0.5268195271492004 0.05063965916633606</leafValues>
+        </_>
+        <_>
+          <internalNodes>0 -1 70 -0.0039199828170239925</internalNodes>
+          <leafValues>0.17702405154705048 -0.14639607071876526</leafValues>
+        </_>
+        <_>
+          <internalNodes>0 -1 149 -0.05434419587254524</internalNodes>
+          <leafValues>-0.6466558575630188 0.03976711630821228</leafValues>
+        </_>
+        <_>
+          <internalNodes>0 -1 168 -0.03764699772000313</internalNodes>
+          <leafValues>0.5445578694343567 -0.05382854491472244</leafValues>
+        </_>
+        <_>
+          <internalNodes>0 -1 27 0.0008796341717243195</internalNodes>
+          <leafValues>0.11112114042043686 -0.2387113720178604</leafValues>
+        </_>
+        <_>
+          <internalNodes>0 -1 202 0.0008683709893375635</internalNodes>
+          <leafValues>0.07397368550300598 -0.35124894976615906</leafValues>
+        </_>
+        <_>
+          <internalNodes>0 -1 200 -0.0051701851189136505</internalNodes>
+          <leafValues>0.4744017422199249 -0.0551479309797287</leafValues>
+        </_>
+        <_>
+          <internalNodes>0 -1 42 -0.0004877179744653404</internalNodes>
+          <leafValues>0.2003571093082428 -0.12933441996574402</leafValues>
         </_>
       </weakClassifiers>
     </_>
   </stages>
   <features>
-    <_>
-      <rects>
-        <_>14 13 2 1 -1.0</_>
-        <_>15 13 1 1 2.0</_>
-      </rects>
-      <tilted>0</tilted>
-    </_>
     <_>
       <rects>
         <_>8 15 2 1 -1.0</_>
@@ -1642,29 +1809,29 @@
     </_>
     <_>
       <rects>
-        <_>18 2 2 2 -1.0</_>
-        <_>19 2 1 2 2.0</_>
+        <_>2 4 2 2 -1.0</_>
+        <_>3 4 1 2 2.0</_>
       </rects>
       <tilted>0</tilted>
     </_>
     <_>
       <rects>
-        <_>12 11 2 2 -1.0</_>
-        <_>13 11 1 2 2.0</_>
+        <_>18 7 2 2 -1.0</_>
+        <_>19 7 1 2 2.0</_>
       </rects>
       <tilted>0</tilted>
     </_>
     <_>
       <rects>
-        <_>18 6 2 3 -1.0</_>
-        <_>19 6 1 3 2.0</_>
+        <_>17 17 2 3 -1.0</_>
+        <_>18 17 1 3 2.0</_>
       </rects>
       <tilted>0</tilted>
     </_>
     <_>
       <rects>
-        <_>11 10 2 4 -1.0</_>
-        <_>12 10 1 4 2.0</_>
+        <_>8 11 2 6 -1.0</_>
+        <_>9 11 1 6 2.0</_>
       </rects>
       <tilted>0</tilted>
     </_>
@@ -1672,6 +1839,27 @@
       <rects>
         <_>18 10 2 10 -1.0</_>
         <_>19 10 1 10 2.0</_>
+      </rects>
+      <tilted>0</tilted>
+    </_>
+    <_>
+      <rects>
+        <_>18 4 2 11 -1.0</_>
+        <_>19 4 1 11 2.0</_>
+      </rects>
+      <tilted>0</tilted>
+    </_>
+    <_>
+      <rects>
+        <_>2 8 2 12 -1.0</_>
+        <_>3 8 1 12 2.0</_>
+      </rects>
+      <tilted>0</tilted>
+    </_>
+    <_>
+      <rects>
+        <_>8 0 2 16 -1.0</_>
+        <_>9 0 1 16 2.0</_>
       </rects>
       <tilted>0</tilted>
     </_>
@@ -1686,13 +1874,6 @@
       <rects>
         <_>8 18 4 1 -1.0</_>
         <_>10 18 2 1 2.0</_>
-      </rects>
-      <tilted>0</tilted>
-    </_>
-    <_>
-      <rects>
-        <_>10 18 4 1 -1.0</_>
-        <_>12 18 2 1 2.0</_>
       </rects>
       <tilted>0</tilted>
     </_>
@@ -1719,22 +1900,15 @@
     </_>
     <_>
       <rects>
-        <_>16 2 4 4 -1.0</_>
-        <_>18 2 2 4 2.0</_>
+        <_>11 13 4 4 -1.0</_>
+        <_>13 13 2 4 2.0</_>
       </rects>
       <tilted>0</tilted>
     </_>
     <_>
       <rects>
-        <_>6 11 4 5 -1.0</_>
-        <_>8 11 2 5 2.0</_>
-      </rects>
-      <tilted>0</tilted>
-    </_>
-    <_>
-      <rects>
-        <_>0 13 4 5 -1.0</_>
-        <_>2 13 2 5 2.0</_>
+        <_>15 15 4 4 -1.0</_>
+        <_>17 15 2 4 2.0</_>
       </rects>
       <tilted>0</tilted>
     </_>
@@ -1742,13 +1916,6 @@
       <rects>
         <_>0 14 4 5 -1.0</_>
         <_>2 14 2 5 2.0</_>
-      </rects>
-      <tilted>0</tilted>
-    </_>
-    <_>
-      <rects>
-        <_>14 14 4 5 -1.0</_>
-        <_>16 14 2 5 2.0</_>
       </rects>
       <tilted>0</tilted>
     </_>
@@ -1782,15 +1949,8 @@
     </_>
     <_>
       <rects>
-        <_>0 2 4 11 -1.0</_>
-        <_>2 2 2 11 2.0</_>
-      </rects>
-      <tilted>0</tilted>
-    </_>
-    <_>
-      <rects>
-        <_>0 1 4 15 -1.0</_>
-        <_>2 1 2 15 2.0</_>
+        <_>0 3 4 15 -1.0</_>
+        <_>2 3 2 15 2.0</_>
       </rects>
       <tilted>0</tilted>
     </_>
@@ -1803,8 +1963,8 @@
     </_>
     <_>
       <rects>
-        <_>0 7 6 2 -1.0</_>
-        <_>3 7 3 2 2.0</_>
+        <_>1 2 6 2 -1.0</_>
+        <_>4 2 3 2 2.0</_>
       </rects>
       <tilted>0</tilted>
     </_>
@@ -1817,8 +1977,8 @@
     </_>
     <_>
       <rects>
-        <_>12 2 6 4 -1.0</_>
-        <_>15 2 3 4 2.0</_>
+        <_>3 17 6 3 -1.0</_>
+        <_>6 17 3 3 2.0</_>
       </rects>
       <tilted>0</tilted>
     </_>
@@ -1831,8 +1991,8 @@
     </_>
     <_>
       <rects>
-        <_>14 14 6 4 -1.0</_>
-        <_>17 14 3 4 2.0</_>
+        <_>5 12 6 4 -1.0</_>
+        <_>8 12 3 4 2.0</_>
       </rects>
       <tilted>0</tilted>
     </_>
@@ -1845,13 +2005,6 @@
     </_>
     <_>
       <rects>
-        <_>14 14 6 5 -1.0</_>
-        <_>17 14 3 5 2.0</_>
-      </rects>
-      <tilted>0</tilted>
-    </_>
-    <_>
-      <rects>
         <_>14 14 6 6 -1.0</_>
         <_>17 14 3 6 2.0</_>
       </rects>
@@ -1859,15 +2012,8 @@
     </_>
     <_>
       <rects>
-        <_>11 13 6 7 -1.0</_>
-        <_>14 13 3 7 2.0</_>
-      </rects>
-      <tilted>0</tilted>
-    </_>
-    <_>
-      <rects>
-        <_>0 5 6 10 -1.0</_>
-        <_>3 5 3 10 2.0</_>
+        <_>14 2 6 7 -1.0</_>
+        <_>17 2 3 7 2.0</_>
       </rects>
       <tilted>0</tilted>
     </_>
@@ -1880,8 +2026,22 @@
     </_>
     <_>
       <rects>
-        <_>12 7 8 4 -1.0</_>
-        <_>16 7 4 4 2.0</_>
+        <_>11 4 8 3 -1.0</_>
+        <_>15 4 4 3 2.0</_>
+      </rects>
+      <tilted>0</tilted>
+    </_>
+    <_>
+      <rects>
+        <_>5 16 8 4 -1.0</_>
+        <_>9 16 4 4 2.0</_>
+      </rects>
+      <tilted>0</tilted>
+    </_>
+    <_>
+      <rects>
+        <_>10 2 8 16 -1.0</_>
+        <_>14 2 4 16 2.0</_>
       </rects>
       <tilted>0</tilted>
     </_>
@@ -1894,13 +2054,6 @@
     </_>
     <_>
       <rects>
-        <_>8 17 12 1 -1.0</_>
-        <_>14 17 6 1 2.0</_>
-      </rects>
-      <tilted>0</tilted>
-    </_>
-    <_>
-      <rects>
         <_>4 19 12 1 -1.0</_>
         <_>10 19 6 1 2.0</_>
       </rects>
@@ -1908,36 +2061,92 @@
     </_>
     <_>
       <rects>
-        <_>3 1 16 19 -1.0</_>
-        <_>11 1 8 19 2.0</_>
+        <_>6 14 14 3 -1.0</_>
+        <_>13 14 7 3 2.0</_>
       </rects>
       <tilted>0</tilted>
     </_>
     <_>
       <rects>
-        <_>1 17 18 3 -1.0</_>
-        <_>10 17 9 3 2.0</_>
+        <_>2 15 16 4 -1.0</_>
+        <_>10 15 8 4 2.0</_>
       </rects>
       <tilted>0</tilted>
     </_>
     <_>
       <rects>
-        <_>4 10 1 6 -1.0</_>
-        <_>4 13 1 3 2.0</_>
+        <_>3 13 16 7 -1.0</_>
+        <_>11 13 8 7 2.0</_>
       </rects>
       <tilted>0</tilted>
     </_>
     <_>
       <rects>
-        <_>6 14 1 6 -1.0</_>
-        <_>6 17 1 3 2.0</_>
+        <_>9 14 1 2 -1.0</_>
+        <_>9 15 1 1 2.0</_>
       </rects>
       <tilted>0</tilted>
     </_>
     <_>
       <rects>
-        <_>16 5 1 12 -1.0</_>
-        <_>16 11 1 6 2.0</_>
+        <_>6 16 1 4 -1.0</_>
+        <_>6 18 1 2 2.0</_>
+      </rects>
+      <tilted>0</tilted>
+    </_>
+    <_>
+      <rects>
+        <_>12 0 1 6 -1.0</_>
+        <_>12 3 1 3 2.0</_>
+      </rects>
+      <tilted>0</tilted>
+    </_>
+    <_>
+      <rects>
+        <_>4 0 1 18 -1.0</_>
+        <_>4 9 1 9 2.0</_>
+      </rects>
+      <tilted>0</tilted>
+    </_>
+    <_>
+      <rects>
+        <_>10 0 2 2 -1.0</_>
+        <_>10 1 2 1 2.0</_>
+      </rects>
+      <tilted>0</tilted>
+    </_>
+    <_>
+      <rects>
+        <_>3 16 2 4 -1.0</_>
+        <_>3 18 2 2 2.0</_>
+      </rects>
+      <tilted>0</tilted>
+    </_>
+    <_>
+      <rects>
+        <_>15 16 2 4 -1.0</_>
+        <_>15 18 2 2 2.0</_>
+      </rects>
+      <tilted>0</tilted>
+    </_>
+    <_>
+      <rects>
+        <_>11 8 2 6 -1.0</_>
+        <_>11 11 2 3 2.0</_>
+      </rects>
+      <tilted>0</tilted>
+    </_>
+    <_>
+      <rects>
+        <_>1 11 2 6 -1.0</_>
+        <_>1 14 2 3 2.0</_>
+      </rects>
+      <tilted>0</tilted>
+    </_>
+    <_>
+      <rects>
+        <_>16 5 2 12 -1.0</_>
+        <_>16 11 2 6 2.0</_>
       </rects>
       <tilted>0</tilted>
     </_>
@@ -1957,13 +2166,6 @@
     </_>
     <_>
       <rects>
-        <_>1 8 3 8 -1.0</_>
-        <_>1 12 3 4 2.0</_>
-      </rects>
-      <tilted>0</tilted>
-    </_>
-    <_>
-      <rects>
         <_>2 6 3 10 -1.0</_>
         <_>2 11 3 5 2.0</_>
       </rects>
@@ -1971,8 +2173,22 @@
     </_>
     <_>
       <rects>
-        <_>2 4 3 14 -1.0</_>
-        <_>2 11 3 7 2.0</_>
+        <_>7 1 3 18 -1.0</_>
+        <_>7 10 3 9 2.0</_>
+      </rects>
+      <tilted>0</tilted>
+    </_>
+    <_>
+      <rects>
+        <_>10 0 3 20 -1.0</_>
+        <_>10 10 3 10 2.0</_>
+      </rects>
+      <tilted>0</tilted>
+    </_>
+    <_>
+      <rects>
+        <_>8 1 4 2 -1.0</_>
+        <_>8 2 4 1 2.0</_>
       </rects>
       <tilted>0</tilted>
     </_>
@@ -1980,13 +2196,6 @@
       <rects>
         <_>3 9 4 6 -1.0</_>
         <_>3 12 4 3 2.0</_>
-      </rects>
-      <tilted>0</tilted>
-    </_>
-    <_>
-      <rects>
-        <_>4 12 4 8 -1.0</_>
-        <_>4 16 4 4 2.0</_>
       </rects>
       <tilted>0</tilted>
     </_>
@@ -2013,15 +2222,15 @@
     </_>
     <_>
       <rects>
-        <_>9 15 5 2 -1.0</_>
-        <_>9 16 5 1 2.0</_>
+        <_>14 10 5 6 -1.0</_>
+        <_>14 13 5 3 2.0</_>
       </rects>
       <tilted>0</tilted>
     </_>
     <_>
       <rects>
-        <_>14 10 5 6 -1.0</_>
-        <_>14 13 5 3 2.0</_>
+        <_>1 5 5 8 -1.0</_>
+        <_>1 9 5 4 2.0</_>
       </rects>
       <tilted>0</tilted>
     </_>
@@ -2041,15 +2250,22 @@
     </_>
     <_>
       <rects>
-        <_>4 10 6 4 -1.0</_>
-        <_>4 12 6 2 2.0</_>
+        <_>8 14 6 6 -1.0</_>
+        <_>8 17 6 3 2.0</_>
       </rects>
       <tilted>0</tilted>
     </_>
     <_>
       <rects>
-        <_>0 5 7 10 -1.0</_>
-        <_>0 10 7 5 2.0</_>
+        <_>0 7 7 2 -1.0</_>
+        <_>0 8 7 1 2.0</_>
+      </rects>
+      <tilted>0</tilted>
+    </_>
+    <_>
+      <rects>
+        <_>9 9 7 6 -1.0</_>
+        <_>9 12 7 3 2.0</_>
       </rects>
       <tilted>0</tilted>
     </_>
@@ -2062,15 +2278,8 @@
     </_>
     <_>
       <rects>
-        <_>13 1 7 18 -1.0</_>
-        <_>13 10 7 9 2.0</_>
-      </rects>
-      <tilted>0</tilted>
-    </_>
-    <_>
-      <rects>
-        <_>10 5 8 12 -1.0</_>
-        <_>10 11 8 6 2.0</_>
+        <_>1 8 8 2 -1.0</_>
+        <_>1 9 8 1 2.0</_>
       </rects>
       <tilted>0</tilted>
     </_>
@@ -2083,8 +2292,22 @@
     </_>
     <_>
       <rects>
-        <_>0 10 10 4 -1.0</_>
-        <_>0 12 10 2 2.0</_>
+        <_>2 9 9 6 -1.0</_>
+        <_>2 12 9 3 2.0</_>
+      </rects>
+      <tilted>0</tilted>
+    </_>
+    <_>
+      <rects>
+        <_>5 7 9 8 -1.0</_>
+        <_>5 11 9 4 2.0</_>
+      </rects>
+      <tilted>0</tilted>
+    </_>
+    <_>
+      <rects>
+        <_>10 1 9 16 -1.0</_>
+        <_>10 9 9 8 2.0</_>
       </rects>
       <tilted>0</tilted>
     </_>
@@ -2104,22 +2327,29 @@
     </_>
     <_>
       <rects>
-        <_>0 1 12 18 -1.0</_>
-        <_>0 10 12 9 2.0</_>
+        <_>6 14 13 2 -1.0</_>
+        <_>6 15 13 1 2.0</_>
       </rects>
       <tilted>0</tilted>
     </_>
     <_>
       <rects>
-        <_>4 8 13 8 -1.0</_>
-        <_>4 12 13 4 2.0</_>
+        <_>4 12 14 8 -1.0</_>
+        <_>4 16 14 4 2.0</_>
       </rects>
       <tilted>0</tilted>
     </_>
     <_>
       <rects>
-        <_>2 14 14 2 -1.0</_>
-        <_>2 15 14 1 2.0</_>
+        <_>3 1 15 16 -1.0</_>
+        <_>3 9 15 8 2.0</_>
+      </rects>
+      <tilted>0</tilted>
+    </_>
+    <_>
+      <rects>
+        <_>2 3 16 16 -1.0</_>
+        <_>2 11 16 8 2.0</_>
       </rects>
       <tilted>0</tilted>
     </_>
@@ -2132,15 +2362,8 @@
     </_>
     <_>
       <rects>
-        <_>2 4 18 14 -1.0</_>
-        <_>2 11 18 7 2.0</_>
-      </rects>
-      <tilted>0</tilted>
-    </_>
-    <_>
-      <rects>
-        <_>0 3 18 16 -1.0</_>
-        <_>0 11 18 8 2.0</_>
+        <_>0 2 3 1 -1.0</_>
+        <_>1 2 1 1 3.0</_>
       </rects>
       <tilted>0</tilted>
     </_>
@@ -2148,13 +2371,6 @@
       <rects>
         <_>0 9 3 1 -1.0</_>
         <_>1 9 1 1 3.0</_>
-      </rects>
-      <tilted>0</tilted>
-    </_>
-    <_>
-      <rects>
-        <_>17 13 3 1 -1.0</_>
-        <_>18 13 1 1 3.0</_>
       </rects>
       <tilted>0</tilted>
     </_>
@@ -2188,6 +2404,13 @@
     </_>
     <_>
       <rects>
+        <_>6 11 3 2 -1.0</_>
+        <_>7 11 1 2 3.0</_>
+      </rects>
+      <tilted>0</tilted>
+    </_>
+    <_>
+      <rects>
         <_>16 5 3 3 -1.0</_>
         <_>17 5 1 3 3.0</_>
       </rects>
@@ -2195,15 +2418,15 @@
     </_>
     <_>
       <rects>
-        <_>1 7 3 3 -1.0</_>
-        <_>2 7 1 3 3.0</_>
+        <_>17 9 3 3 -1.0</_>
+        <_>18 9 1 3 3.0</_>
       </rects>
       <tilted>0</tilted>
     </_>
     <_>
       <rects>
-        <_>17 9 3 3 -1.0</_>
-        <_>18 9 1 3 3.0</_>
+        <_>10 17 3 3 -1.0</_>
+        <_>11 17 1 3 3.0</_>
       </rects>
       <tilted>0</tilted>
     </_>
@@ -2223,6 +2446,13 @@
     </_>
     <_>
       <rects>
+        <_>1 1 3 5 -1.0</_>
+        <_>2 1 1 5 3.0</_>
+      </rects>
+      <tilted>0</tilted>
+    </_>
+    <_>
+      <rects>
         <_>2 2 3 5 -1.0</_>
         <_>3 2 1 5 3.0</_>
       </rects>
@@ -2230,29 +2460,8 @@
     </_>
     <_>
       <rects>
-        <_>10 14 3 5 -1.0</_>
-        <_>11 14 1 5 3.0</_>
-      </rects>
-      <tilted>0</tilted>
-    </_>
-    <_>
-      <rects>
-        <_>1 15 3 5 -1.0</_>
-        <_>2 15 1 5 3.0</_>
-      </rects>
-      <tilted>0</tilted>
-    </_>
-    <_>
-      <rects>
-        <_>16 1 3 6 -1.0</_>
-        <_>17 1 1 6 3.0</_>
-      </rects>
-      <tilted>0</tilted>
-    </_>
-    <_>
-      <rects>
-        <_>1 2 3 6 -1.0</_>
-        <_>2 2 1 6 3.0</_>
+        <_>2 2 3 6 -1.0</_>
+        <_>3 2 1 6 3.0</_>
       </rects>
       <tilted>0</tilted>
     </_>
@@ -2265,29 +2474,15 @@
     </_>
     <_>
       <rects>
-        <_>16 5 3 6 -1.0</_>
-        <_>17 5 1 6 3.0</_>
+        <_>15 2 3 7 -1.0</_>
+        <_>16 2 1 7 3.0</_>
       </rects>
       <tilted>0</tilted>
     </_>
     <_>
       <rects>
-        <_>15 3 3 7 -1.0</_>
-        <_>16 3 1 7 3.0</_>
-      </rects>
-      <tilted>0</tilted>
-    </_>
-    <_>
-      <rects>
-        <_>0 9 3 7 -1.0</_>
-        <_>1 9 1 7 3.0</_>
-      </rects>
-      <tilted>0</tilted>
-    </_>
-    <_>
-      <rects>
-        <_>15 11 3 7 -1.0</_>
-        <_>16 11 1 7 3.0</_>
+        <_>10 12 3 7 -1.0</_>
+        <_>11 12 1 7 3.0</_>
       </rects>
       <tilted>0</tilted>
     </_>
@@ -2307,13 +2502,6 @@
     </_>
     <_>
       <rects>
-        <_>17 6 3 9 -1.0</_>
-        <_>18 6 1 9 3.0</_>
-      </rects>
-      <tilted>0</tilted>
-    </_>
-    <_>
-      <rects>
         <_>17 2 3 10 -1.0</_>
         <_>18 2 1 10 3.0</_>
       </rects>
@@ -2321,29 +2509,22 @@
     </_>
     <_>
       <rects>
-        <_>10 2 3 11 -1.0</_>
-        <_>11 2 1 11 3.0</_>
+        <_>1 4 3 10 -1.0</_>
+        <_>2 4 1 10 3.0</_>
       </rects>
       <tilted>0</tilted>
     </_>
     <_>
       <rects>
-        <_>0 1 3 12 -1.0</_>
-        <_>1 1 1 12 3.0</_>
+        <_>7 1 3 12 -1.0</_>
+        <_>8 1 1 12 3.0</_>
       </rects>
       <tilted>0</tilted>
     </_>
     <_>
       <rects>
-        <_>7 3 3 13 -1.0</_>
-        <_>8 3 1 13 3.0</_>
-      </rects>
-      <tilted>0</tilted>
-    </_>
-    <_>
-      <rects>
-        <_>15 6 3 13 -1.0</_>
-        <_>16 6 1 13 3.0</_>
+        <_>0 3 3 15 -1.0</_>
+        <_>1 3 1 15 3.0</_>
       </rects>
       <tilted>0</tilted>
     </_>
@@ -2363,15 +2544,15 @@
     </_>
     <_>
       <rects>
-        <_>11 2 3 17 -1.0</_>
-        <_>12 2 1 17 3.0</_>
+        <_>0 2 3 18 -1.0</_>
+        <_>1 2 1 18 3.0</_>
       </rects>
       <tilted>0</tilted>
     </_>
     <_>
       <rects>
-        <_>0 2 3 18 -1.0</_>
-        <_>1 2 1 18 3.0</_>
+        <_>0 6 6 1 -1.0</_>
+        <_>2 6 2 1 3.0</_>
       </rects>
       <tilted>0</tilted>
     </_>
@@ -2384,29 +2565,15 @@
     </_>
     <_>
       <rects>
-        <_>0 13 6 3 -1.0</_>
-        <_>2 13 2 3 3.0</_>
+        <_>9 17 6 2 -1.0</_>
+        <_>11 17 2 2 3.0</_>
       </rects>
       <tilted>0</tilted>
     </_>
     <_>
       <rects>
-        <_>7 13 6 3 -1.0</_>
-        <_>9 13 2 3 3.0</_>
-      </rects>
-      <tilted>0</tilted>
-    </_>
-    <_>
-      <rects>
-        <_>14 0 6 4 -1.0</_>
-        <_>16 0 2 4 3.0</_>
-      </rects>
-      <tilted>0</tilted>
-    </_>
-    <_>
-      <rects>
-        <_>7 13 6 4 -1.0</_>
-        <_>9 13 2 4 3.0</_>
+        <_>13 1 6 4 -1.0</_>
+        <_>15 1 2 4 3.0</_>
       </rects>
       <tilted>0</tilted>
     </_>
@@ -2433,13 +2600,6 @@
     </_>
     <_>
       <rects>
-        <_>0 9 6 7 -1.0</_>
-        <_>2 9 2 7 3.0</_>
-      </rects>
-      <tilted>0</tilted>
-    </_>
-    <_>
-      <rects>
         <_>14 10 6 8 -1.0</_>
         <_>16 10 2 8 3.0</_>
       </rects>
@@ -2447,8 +2607,15 @@
     </_>
     <_>
       <rects>
-        <_>0 2 6 13 -1.0</_>
-        <_>2 2 2 13 3.0</_>
+        <_>6 6 6 9 -1.0</_>
+        <_>8 6 2 9 3.0</_>
+      </rects>
+      <tilted>0</tilted>
+    </_>
+    <_>
+      <rects>
+        <_>0 8 6 9 -1.0</_>
+        <_>2 8 2 9 3.0</_>
       </rects>
       <tilted>0</tilted>
     </_>
@@ -2461,22 +2628,8 @@
     </_>
     <_>
       <rects>
-        <_>6 6 6 14 -1.0</_>
-        <_>8 6 2 14 3.0</_>
-      </rects>
-      <tilted>0</tilted>
-    </_>
-    <_>
-      <rects>
-        <_>7 2 6 15 -1.0</_>
-        <_>9 2 2 15 3.0</_>
-      </rects>
-      <tilted>0</tilted>
-    </_>
-    <_>
-      <rects>
-        <_>7 2 6 17 -1.0</_>
-        <_>9 2 2 17 3.0</_>
+        <_>9 4 6 14 -1.0</_>
+        <_>11 4 2 14 3.0</_>
       </rects>
       <tilted>0</tilted>
     </_>
@@ -2489,22 +2642,15 @@
     </_>
     <_>
       <rects>
-        <_>11 5 9 1 -1.0</_>
-        <_>14 5 3 1 3.0</_>
-      </rects>
-      <tilted>0</tilted>
-    </_>
-    <_>
-      <rects>
-        <_>10 12 9 2 -1.0</_>
-        <_>13 12 3 2 3.0</_>
-      </rects>
-      <tilted>0</tilted>
-    </_>
-    <_>
-      <rects>
         <_>11 12 9 2 -1.0</_>
         <_>14 12 3 2 3.0</_>
+      </rects>
+      <tilted>0</tilted>
+    </_>
+    <_>
+      <rects>
+        <_>2 3 9 4 -1.0</_>
+        <_>5 3 3 4 3.0</_>
       </rects>
       <tilted>0</tilted>
     </_>
@@ -2517,8 +2663,22 @@
     </_>
     <_>
       <rects>
-        <_>2 2 9 8 -1.0</_>
-        <_>5 2 3 8 3.0</_>
+        <_>5 11 9 4 -1.0</_>
+        <_>8 11 3 4 3.0</_>
+      </rects>
+      <tilted>0</tilted>
+    </_>
+    <_>
+      <rects>
+        <_>1 3 9 6 -1.0</_>
+        <_>4 3 3 6 3.0</_>
+      </rects>
+      <tilted>0</tilted>
+    </_>
+    <_>
+      <rects>
+        <_>1 6 9 8 -1.0</_>
+        <_>4 6 3 8 3.0</_>
       </rects>
       <tilted>0</tilted>
     </_>
@@ -2538,6 +2698,13 @@
     </_>
     <_>
       <rects>
+        <_>6 13 12 1 -1.0</_>
+        <_>10 13 4 1 3.0</_>
+      </rects>
+      <tilted>0</tilted>
+    </_>
+    <_>
+      <rects>
         <_>0 19 12 1 -1.0</_>
         <_>4 19 4 1 3.0</_>
       </rects>
@@ -2545,22 +2712,15 @@
     </_>
     <_>
       <rects>
-        <_>8 4 12 10 -1.0</_>
-        <_>12 4 4 10 3.0</_>
+        <_>0 8 12 4 -1.0</_>
+        <_>4 8 4 4 3.0</_>
       </rects>
       <tilted>0</tilted>
     </_>
     <_>
       <rects>
-        <_>2 6 15 2 -1.0</_>
-        <_>7 6 5 2 3.0</_>
-      </rects>
-      <tilted>0</tilted>
-    </_>
-    <_>
-      <rects>
-        <_>1 18 15 2 -1.0</_>
-        <_>6 18 5 2 3.0</_>
+        <_>8 5 12 6 -1.0</_>
+        <_>12 5 4 6 3.0</_>
       </rects>
       <tilted>0</tilted>
     </_>
@@ -2568,27 +2728,6 @@
       <rects>
         <_>4 3 15 4 -1.0</_>
         <_>9 3 5 4 3.0</_>
-      </rects>
-      <tilted>0</tilted>
-    </_>
-    <_>
-      <rects>
-        <_>5 10 15 6 -1.0</_>
-        <_>10 10 5 6 3.0</_>
-      </rects>
-      <tilted>0</tilted>
-    </_>
-    <_>
-      <rects>
-        <_>0 12 15 6 -1.0</_>
-        <_>5 12 5 6 3.0</_>
-      </rects>
-      <tilted>0</tilted>
-    </_>
-    <_>
-      <rects>
-        <_>3 8 15 10 -1.0</_>
-        <_>8 8 5 10 3.0</_>
       </rects>
       <tilted>0</tilted>
     </_>
@@ -2622,15 +2761,15 @@
     </_>
     <_>
       <rects>
-        <_>18 13 1 3 -1.0</_>
-        <_>18 14 1 1 3.0</_>
+        <_>9 9 2 3 -1.0</_>
+        <_>9 10 2 1 3.0</_>
       </rects>
       <tilted>0</tilted>
     </_>
     <_>
       <rects>
-        <_>1 8 2 9 -1.0</_>
-        <_>1 11 2 3 3.0</_>
+        <_>9 16 2 3 -1.0</_>
+        <_>9 17 2 1 3.0</_>
       </rects>
       <tilted>0</tilted>
     </_>
@@ -2643,6 +2782,13 @@
     </_>
     <_>
       <rects>
+        <_>5 14 3 3 -1.0</_>
+        <_>5 15 3 1 3.0</_>
+      </rects>
+      <tilted>0</tilted>
+    </_>
+    <_>
+      <rects>
         <_>10 14 3 3 -1.0</_>
         <_>10 15 3 1 3.0</_>
       </rects>
@@ -2650,22 +2796,29 @@
     </_>
     <_>
       <rects>
-        <_>11 14 4 3 -1.0</_>
-        <_>11 15 4 1 3.0</_>
+        <_>2 11 3 9 -1.0</_>
+        <_>2 14 3 3 3.0</_>
       </rects>
       <tilted>0</tilted>
     </_>
     <_>
       <rects>
-        <_>11 17 4 3 -1.0</_>
-        <_>11 18 4 1 3.0</_>
+        <_>4 17 4 3 -1.0</_>
+        <_>4 18 4 1 3.0</_>
       </rects>
       <tilted>0</tilted>
     </_>
     <_>
       <rects>
-        <_>0 11 4 6 -1.0</_>
-        <_>0 13 4 2 3.0</_>
+        <_>7 3 5 3 -1.0</_>
+        <_>7 4 5 1 3.0</_>
+      </rects>
+      <tilted>0</tilted>
+    </_>
+    <_>
+      <rects>
+        <_>10 6 5 3 -1.0</_>
+        <_>10 7 5 1 3.0</_>
       </rects>
       <tilted>0</tilted>
     </_>
@@ -2678,15 +2831,8 @@
     </_>
     <_>
       <rects>
-        <_>0 5 5 6 -1.0</_>
-        <_>0 7 5 2 3.0</_>
-      </rects>
-      <tilted>0</tilted>
-    </_>
-    <_>
-      <rects>
-        <_>15 5 5 9 -1.0</_>
-        <_>15 8 5 3 3.0</_>
+        <_>0 6 5 9 -1.0</_>
+        <_>0 9 5 3 3.0</_>
       </rects>
       <tilted>0</tilted>
     </_>
@@ -2699,6 +2845,20 @@
     </_>
     <_>
       <rects>
+        <_>6 5 6 3 -1.0</_>
+        <_>6 6 6 1 3.0</_>
+      </rects>
+      <tilted>0</tilted>
+    </_>
+    <_>
+      <rects>
+        <_>9 9 6 3 -1.0</_>
+        <_>9 10 6 1 3.0</_>
+      </rects>
+      <tilted>0</tilted>
+    </_>
+    <_>
+      <rects>
         <_>4 12 6 3 -1.0</_>
         <_>4 13 6 1 3.0</_>
       </rects>
@@ -2706,8 +2866,8 @@
     </_>
     <_>
       <rects>
-        <_>14 3 6 9 -1.0</_>
-        <_>14 6 6 3 3.0</_>
+        <_>2 10 6 9 -1.0</_>
+        <_>2 13 6 3 3.0</_>
       </rects>
       <tilted>0</tilted>
     </_>
@@ -2720,15 +2880,15 @@
     </_>
     <_>
       <rects>
-        <_>3 6 7 3 -1.0</_>
-        <_>3 7 7 1 3.0</_>
+        <_>7 17 7 3 -1.0</_>
+        <_>7 18 7 1 3.0</_>
       </rects>
       <tilted>0</tilted>
     </_>
     <_>
       <rects>
-        <_>10 17 7 3 -1.0</_>
-        <_>10 18 7 1 3.0</_>
+        <_>13 1 7 12 -1.0</_>
+        <_>13 5 7 4 3.0</_>
       </rects>
       <tilted>0</tilted>
     </_>
@@ -2741,8 +2901,8 @@
     </_>
     <_>
       <rects>
-        <_>6 10 8 3 -1.0</_>
-        <_>6 11 8 1 3.0</_>
+        <_>4 7 8 3 -1.0</_>
+        <_>4 8 8 1 3.0</_>
       </rects>
       <tilted>0</tilted>
     </_>
@@ -2755,6 +2915,13 @@
     </_>
     <_>
       <rects>
+        <_>3 15 8 3 -1.0</_>
+        <_>3 16 8 1 3.0</_>
+      </rects>
+      <tilted>0</tilted>
+    </_>
+    <_>
+      <rects>
         <_>5 16 8 3 -1.0</_>
         <_>5 17 8 1 3.0</_>
       </rects>
@@ -2762,8 +2929,8 @@
     </_>
     <_>
       <rects>
-        <_>12 13 8 6 -1.0</_>
-        <_>12 15 8 2 3.0</_>
+        <_>0 6 8 9 -1.0</_>
+        <_>0 9 8 3 3.0</_>
       </rects>
       <tilted>0</tilted>
     </_>
@@ -2790,8 +2957,22 @@
     </_>
     <_>
       <rects>
+        <_>9 4 9 3 -1.0</_>
+        <_>9 5 9 1 3.0</_>
+      </rects>
+      <tilted>0</tilted>
+    </_>
+    <_>
+      <rects>
         <_>4 15 9 3 -1.0</_>
         <_>4 16 9 1 3.0</_>
+      </rects>
+      <tilted>0</tilted>
+    </_>
+    <_>
+      <rects>
+        <_>0 13 9 6 -1.0</_>
+        <_>0 15 9 2 3.0</_>
       </rects>
       <tilted>0</tilted>
     </_>
@@ -2804,8 +2985,8 @@
     </_>
     <_>
       <rects>
-        <_>2 7 10 3 -1.0</_>
-        <_>2 8 10 1 3.0</_>
+        <_>9 16 10 3 -1.0</_>
+        <_>9 17 10 1 3.0</_>
       </rects>
       <tilted>0</tilted>
     </_>
@@ -2832,15 +3013,29 @@
     </_>
     <_>
       <rects>
-        <_>0 11 11 9 -1.0</_>
-        <_>0 14 11 3 3.0</_>
+        <_>8 8 11 3 -1.0</_>
+        <_>8 9 11 1 3.0</_>
       </rects>
       <tilted>0</tilted>
     </_>
     <_>
       <rects>
-        <_>9 11 11 9 -1.0</_>
-        <_>9 14 11 3 3.0</_>
+        <_>2 12 11 3 -1.0</_>
+        <_>2 13 11 1 3.0</_>
+      </rects>
+      <tilted>0</tilted>
+    </_>
+    <_>
+      <rects>
+        <_>8 12 11 3 -1.0</_>
+        <_>8 13 11 1 3.0</_>
+      </rects>
+      <tilted>0</tilted>
+    </_>
+    <_>
+      <rects>
+        <_>8 13 11 3 -1.0</_>
+        <_>8 14 11 1 3.0</_>
       </rects>
       <tilted>0</tilted>
     </_>
@@ -2860,15 +3055,15 @@
     </_>
     <_>
       <rects>
-        <_>8 14 12 6 -1.0</_>
-        <_>8 16 12 2 3.0</_>
+        <_>1 10 12 3 -1.0</_>
+        <_>1 11 12 1 3.0</_>
       </rects>
       <tilted>0</tilted>
     </_>
     <_>
       <rects>
-        <_>8 6 12 9 -1.0</_>
-        <_>8 9 12 3 3.0</_>
+        <_>5 10 12 3 -1.0</_>
+        <_>5 11 12 1 3.0</_>
       </rects>
       <tilted>0</tilted>
     </_>
@@ -2876,6 +3071,13 @@
       <rects>
         <_>0 6 13 3 -1.0</_>
         <_>0 7 13 1 3.0</_>
+      </rects>
+      <tilted>0</tilted>
+    </_>
+    <_>
+      <rects>
+        <_>2 11 13 3 -1.0</_>
+        <_>2 12 13 1 3.0</_>
       </rects>
       <tilted>0</tilted>
     </_>
@@ -2909,6 +3111,13 @@
     </_>
     <_>
       <rects>
+        <_>3 11 14 3 -1.0</_>
+        <_>3 12 14 1 3.0</_>
+      </rects>
+      <tilted>0</tilted>
+    </_>
+    <_>
+      <rects>
         <_>2 15 14 3 -1.0</_>
         <_>2 16 14 1 3.0</_>
       </rects>
@@ -2925,6 +3134,13 @@
       <rects>
         <_>2 1 16 3 -1.0</_>
         <_>2 2 16 1 3.0</_>
+      </rects>
+      <tilted>0</tilted>
+    </_>
+    <_>
+      <rects>
+        <_>2 4 16 3 -1.0</_>
+        <_>2 5 16 1 3.0</_>
       </rects>
       <tilted>0</tilted>
     </_>
@@ -2965,31 +3181,8 @@
     </_>
     <_>
       <rects>
-        <_>0 10 20 3 -1.0</_>
-        <_>0 11 20 1 3.0</_>
-      </rects>
-      <tilted>0</tilted>
-    </_>
-    <_>
-      <rects>
         <_>0 13 20 3 -1.0</_>
         <_>0 14 20 1 3.0</_>
-      </rects>
-      <tilted>0</tilted>
-    </_>
-    <_>
-      <rects>
-        <_>16 0 2 2 -1.0</_>
-        <_>17 0 1 1 2.0</_>
-        <_>16 1 1 1 2.0</_>
-      </rects>
-      <tilted>0</tilted>
-    </_>
-    <_>
-      <rects>
-        <_>0 8 2 2 -1.0</_>
-        <_>1 8 1 1 2.0</_>
-        <_>0 9 1 1 2.0</_>
       </rects>
       <tilted>0</tilted>
     </_>
@@ -3011,9 +3204,9 @@
     </_>
     <_>
       <rects>
-        <_>18 6 2 4 -1.0</_>
-        <_>19 6 1 2 2.0</_>
-        <_>18 8 1 2 2.0</_>
+        <_>11 11 2 4 -1.0</_>
+        <_>12 11 1 2 2.0</_>
+        <_>11 13 1 2 2.0</_>
       </rects>
       <tilted>0</tilted>
     </_>
@@ -3027,9 +3220,25 @@
     </_>
     <_>
       <rects>
+        <_>18 4 2 6 -1.0</_>
+        <_>19 4 1 3 2.0</_>
+        <_>18 7 1 3 2.0</_>
+      </rects>
+      <tilted>0</tilted>
+    </_>
+    <_>
+      <rects>
         <_>9 13 2 6 -1.0</_>
         <_>10 13 1 3 2.0</_>
         <_>9 16 1 3 2.0</_>
+      </rects>
+      <tilted>0</tilted>
+    </_>
+    <_>
+      <rects>
+        <_>0 2 2 12 -1.0</_>
+        <_>1 2 1 6 2.0</_>
+        <_>0 8 1 6 2.0</_>
       </rects>
       <tilted>0</tilted>
     </_>
@@ -3051,9 +3260,9 @@
     </_>
     <_>
       <rects>
-        <_>2 1 4 6 -1.0</_>
-        <_>4 1 2 3 2.0</_>
-        <_>2 4 2 3 2.0</_>
+        <_>16 2 4 10 -1.0</_>
+        <_>18 2 2 5 2.0</_>
+        <_>16 7 2 5 2.0</_>
       </rects>
       <tilted>0</tilted>
     </_>
@@ -3083,17 +3292,17 @@
     </_>
     <_>
       <rects>
-        <_>2 5 6 4 -1.0</_>
-        <_>5 5 3 2 2.0</_>
-        <_>2 7 3 2 2.0</_>
+        <_>14 3 6 6 -1.0</_>
+        <_>17 3 3 3 2.0</_>
+        <_>14 6 3 3 2.0</_>
       </rects>
       <tilted>0</tilted>
     </_>
     <_>
       <rects>
-        <_>14 3 6 6 -1.0</_>
-        <_>17 3 3 3 2.0</_>
-        <_>14 6 3 3 2.0</_>
+        <_>14 13 6 6 -1.0</_>
+        <_>17 13 3 3 2.0</_>
+        <_>14 16 3 3 2.0</_>
       </rects>
       <tilted>0</tilted>
     </_>
@@ -3123,17 +3332,17 @@
     </_>
     <_>
       <rects>
-        <_>0 6 8 4 -1.0</_>
-        <_>4 6 4 2 2.0</_>
-        <_>0 8 4 2 2.0</_>
+        <_>14 5 6 14 -1.0</_>
+        <_>17 5 3 7 2.0</_>
+        <_>14 12 3 7 2.0</_>
       </rects>
       <tilted>0</tilted>
     </_>
     <_>
       <rects>
-        <_>12 4 8 6 -1.0</_>
-        <_>16 4 4 3 2.0</_>
-        <_>12 7 4 3 2.0</_>
+        <_>0 7 8 10 -1.0</_>
+        <_>4 7 4 5 2.0</_>
+        <_>0 12 4 5 2.0</_>
       </rects>
       <tilted>0</tilted>
     </_>
@@ -3147,33 +3356,25 @@
     </_>
     <_>
       <rects>
-        <_>9 3 10 6 -1.0</_>
-        <_>14 3 5 3 2.0</_>
-        <_>9 6 5 3 2.0</_>
+        <_>1 7 18 8 -1.0</_>
+        <_>10 7 9 4 2.0</_>
+        <_>1 11 9 4 2.0</_>
       </rects>
       <tilted>0</tilted>
     </_>
     <_>
       <rects>
-        <_>0 0 14 2 -1.0</_>
-        <_>7 0 7 1 2.0</_>
-        <_>0 1 7 1 2.0</_>
+        <_>2 9 18 10 -1.0</_>
+        <_>11 9 9 5 2.0</_>
+        <_>2 14 9 5 2.0</_>
       </rects>
       <tilted>0</tilted>
     </_>
     <_>
       <rects>
-        <_>2 9 16 10 -1.0</_>
-        <_>10 9 8 5 2.0</_>
-        <_>2 14 8 5 2.0</_>
-      </rects>
-      <tilted>0</tilted>
-    </_>
-    <_>
-      <rects>
-        <_>0 11 20 8 -1.0</_>
-        <_>10 11 10 4 2.0</_>
-        <_>0 15 10 4 2.0</_>
+        <_>0 10 18 10 -1.0</_>
+        <_>9 10 9 5 2.0</_>
+        <_>0 15 9 5 2.0</_>
       </rects>
       <tilted>0</tilted>
     </_>
