@@ -214,11 +214,15 @@ class _Bootstrapper:
                 n_found += len(acc)
             if len(found) >= n_wanted or n_seen >= p.max_windows_per_stage:
                 break
-        rate = n_found / max(n_seen, 1)
+        return self._sample(found, n_wanted), n_found / max(n_seen, 1)
+
+    def _sample(self, found: list[np.ndarray], n_wanted: int) -> np.ndarray:
+        """At most ``n_wanted`` of the windows found, drawn at random, as (N, H, W)."""
         if not found:
-            return np.zeros((0, H, W), np.uint8), rate
+            W, H = self.params.window
+            return np.zeros((0, H, W), np.uint8)
         arr = np.stack(found)
-        return arr[self.rng.permutation(len(arr))[:n_wanted]], rate
+        return arr[self.rng.permutation(len(arr))[:n_wanted]]
 
     def _collect_cv2(self, cascade: Cascade, n_wanted: int) -> tuple[np.ndarray, float]:
         """``collect`` with cv2 scanning: each background through ``detectMultiScale`` at the pyramid
@@ -274,11 +278,7 @@ class _Bootstrapper:
                 found += list(stack[take])
             if len(found) >= n_wanted or n_seen >= p.max_windows_per_stage:
                 break
-        rate = n_found / max(n_seen, 1)
-        if not found:
-            return np.zeros((0, H, W), np.uint8), rate
-        arr = np.stack(found)
-        return arr[self.rng.permutation(len(arr))[:n_wanted]], rate
+        return self._sample(found, n_wanted), n_found / max(n_seen, 1)
 
 
 def _windows_scanned(w: int, h: int, W: int, H: int, scale: float) -> int:
