@@ -70,6 +70,32 @@ def test_lk_track_resumes_on_a_detection() -> None:
     assert set(ids) == {1}
 
 
+def test_lk_track_ends_when_its_box_leaves_the_frame() -> None:
+    """A textured patch sliding out of the image's right edge, detected twice, then carried by LK:
+    the track lives while at least half its box is in the frame (``min_inside``), no longer."""
+    rng = np.random.default_rng(3)
+    patch = rng.integers(0, 255, (40, 40), dtype=np.uint8)
+    step, width = 8, 240
+    frames, boxes = [], []
+    for k in range(16):
+        x = 150 + step * k
+        img = np.full((120, width + 80), 128, np.uint8)
+        img[40:80, x : x + 40] = patch
+        frames.append(np.ascontiguousarray(img[:, :width]))
+        boxes.append((float(x), 40.0, float(x + 40), 80.0))
+    tracker = LKTracker(LKParams(N_tracked=30))
+    alive = []
+    for k, gray in enumerate(frames):
+        dets = np.asarray([boxes[k]]) if k < 2 else np.zeros((0, 4))
+        alive.append(bool(tracker.update(gray, dets).tracks))
+    inside = [max(0.0, min(width, b[2]) - b[0]) / 40.0 for b in boxes]
+    last = max(k for k, a in enumerate(alive) if a)
+    assert all(alive[: last + 1])
+    assert inside[last] >= 0.5 > inside[last + 1], (last, inside)
+    with pytest.raises(ValueError, match="min_inside"):
+        LKParams(min_inside=1.5)
+
+
 @pytest.mark.parametrize("lateral", [0.0, 0.6, -3.5, 3.5])
 def test_distance_within_10_percent_for_the_configured_size(lateral: float) -> None:
     """Formulas 4-5 / 4-6 on the true boxes of cars of the configured 1.8 x 1.5 m, 8-45 m ahead, in

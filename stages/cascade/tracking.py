@@ -7,7 +7,9 @@ Each vehicle track keeps its last box. Every frame, good features inside that bo
 kept and scales by the median ratio of their pairwise distances (median flow). The moved boxes are
 then matched to the frame's detections by IoU: a matched track takes the detection's box and is
 ``detected``; an unmatched one keeps the LK box and is ``tracked``; a track ends after ``N_tracked``
-tracked frames without a detection, or when fewer than ``min_points`` points survive. Departure: only
+tracked frames without a detection, when fewer than ``min_points`` points survive, or when less than
+``min_inside`` of its moved box lies in the frame (the vehicle is leaving the view, and a box
+measured on the part still in view is a guess beyond it). Departure: only
 a track detected at least ``min_detections`` times is carried by LK (one-frame false detections of
 the cascade would otherwise each live on for N_tracked frames). Unmatched
 detections start new tracks (ids owned by the tracker instance).
@@ -39,6 +41,11 @@ class LKParams:
     # A track is carried by LK only after this many detections (not in the thesis: a single false
     # detection would otherwise live on for N_tracked frames; 2 keeps one-frame false alarms short).
     min_detections: int = 2
+    min_inside: float = 0.5  # a tracked box with less of its area in the frame ends its track
+
+    def __post_init__(self) -> None:
+        if not 0.0 <= self.min_inside <= 1.0:
+            raise ValueError(f"min_inside must be in [0, 1], got {self.min_inside}")
 
 
 @dataclass(frozen=True)
@@ -181,8 +188,7 @@ class LKTracker:
         for ti, (t, nb, a, b) in enumerate(moved):
             if ti in used_t or nb is None or t.n_tracked + 1 > p.N_tracked or t.hits < p.min_detections:
                 continue
-            h, w = gray.shape
-            if nb[2] <= 0 or nb[3] <= 0 or nb[0] >= w or nb[1] >= h:
+            if _inside_fraction(nb, gray.shape) < p.min_inside:
                 continue
             out.append(TrackedVehicle(t.track_id, nb, "tracked", t.n_tracked + 1, t.label, t.hits, a, b))
         for di in range(len(boxes)):
@@ -193,3 +199,13 @@ class LKTracker:
         self._tracks = out
         self._prev = gray.copy()
         return TrackingResult(out)
+
+
+def _inside_fraction(box: tuple[float, float, float, float], shape: tuple[int, ...]) -> float:
+    """The share of the box's area inside an image of ``shape`` (h, w)."""
+    h, w = shape[:2]
+    area = max(box[2] - box[0], 0.0) * max(box[3] - box[1], 0.0)
+    if area <= 0:
+        return 0.0
+    inside = max(min(box[2], w) - max(box[0], 0.0), 0.0) * max(min(box[3], h) - max(box[1], 0.0), 0.0)
+    return inside / area

@@ -33,12 +33,9 @@ def log_series_styles(rec: rr.RecordingStream, variant: str, stages: list[str]) 
     if "cascade" in stages:
         series_style(rec, f"{prefix}/cascade/count", f"{variant} raw detections")
     if "tracking" in stages:
-        series_style(
-            rec, f"{prefix}/tracking/detected", f"{variant} detected", colors=STATE_COLOURS["detected"]
-        )
-        series_style(
-            rec, f"{prefix}/tracking/tracked", f"{variant} tracked (LK)", colors=STATE_COLOURS["tracked"]
-        )
+        # No fixed colours: with two variants in one plot, state colours would draw both alike.
+        series_style(rec, f"{prefix}/tracking/detected", f"{variant} detected")
+        series_style(rec, f"{prefix}/tracking/tracked", f"{variant} tracked (LK)")
     if "distance" in stages:
         series_style(rec, f"{prefix}/distance/Z", f"{variant} Z nearest (m)", widths=2.0)
         series_style(rec, f"{prefix}/distance/Z1", f"{variant} Z1 (width)")
