@@ -2,20 +2,24 @@
 
 from __future__ import annotations
 
-from dataclasses import dataclass
+from dataclasses import dataclass, replace
 
 import numpy as np
 import pytest
 
 from replay.ground_truth import GroundTruth, GroundTruthObject
 from replay.stacks.blindspot.truth import true_level
+from replay.synth.scenarios import rear_fisheye_camera
+from stages.blindspot.vanishing import ground_distance
 from stages.blindspot.warning import (
     RiskEstimator,
     WarningParams,
+    contact_pixel,
     warning_level,
     zone_from_boundaries,
     zone_from_lateral,
 )
+from stages.camera import CameraModel
 
 
 @dataclass(frozen=True)
@@ -124,3 +128,75 @@ def test_true_level_from_the_scene() -> None:
     truth = GroundTruth(0, 0, objects=[_gt_object(0, 12.0, 6.0)])
     assert true_level(truth, params, "front") == 2
     assert true_level(GroundTruth(0, 0, objects=[_gt_object(1, 12.0, -2.0)]), params, "rear") == 0
+
+
+def _face_box(camera: CameraModel, distance: float, lateral: float) -> tuple[float, float, float, float]:
+    """The image box of a 1.8 x 4.5 x 1.5 m vehicle whose near face is ``distance`` m from the
+    camera along the road, centred ``lateral`` m to the image's right: its 8 corners (and points
+    along its edges, which a lens bends) through the camera, as a detector would box it."""
+    half = 0.9
+    xs = np.linspace(lateral - half, lateral + half, 9)
+    zs = np.linspace(distance, distance + 4.5, 9)
+    ys = (camera.mounting_height_m, camera.mounting_height_m - 1.5)  # level frame, y down
+    points = np.array(
+        [(x, y, z) for y in ys for x in xs for z in (distance, distance + 4.5)]
+        + [(x, y, z) for y in ys for x in (lateral - half, lateral + half) for z in zs]
+    )
+    in_camera = points @ camera.rotation_level_to_camera().T
+    px = camera.project(in_camera)
+    return (px[:, 0].min(), px[:, 1].min(), px[:, 0].max(), px[:, 1].max())
+
+
+@pytest.mark.parametrize("pitch", [0.27, 0.33])
+def test_contact_pixel_ranges_a_fisheye_box_at_its_near_face(pitch: float) -> None:
+    """The rendered drives' 140-degree rear fisheye (two mounting pitches): a vehicle in the next
+    lane, boxed exactly. The bottom centre reads its range short by 1.8-5.5 % (the lens bends the
+    row); the face's outer end is within 1.5 % of the truth from 3 to 30 m (at most 1.1 %), in the
+    next lanes and behind. Through a pinhole the two agree."""
+    fisheye = replace(rear_fisheye_camera(np.random.default_rng(0)), pitch_rad=pitch)
+    pinhole = CameraModel.from_fov(640, 360, 90.0)
+    for camera in (fisheye, pinhole):
+        principal = (camera.cx, camera.cy) if camera.distortion_model != "none" else None
+        for distance in (3.0, 5.0, 10.0, 20.0, 30.0):
+            for lateral in (-3.5, 0.0, 3.5):
+                box = _face_box(camera, distance, lateral)
+                centre, _ = ground_distance(camera, ((box[0] + box[2]) / 2, box[3]), camera.pitch_rad)
+                contact, _ = ground_distance(camera, contact_pixel(box, principal), camera.pitch_rad)
+                assert abs(contact - distance) / distance < 0.015, (
+                    camera.distortion_model,
+                    distance,
+                    lateral,
+                )
+                if camera is pinhole:
+                    assert contact == pytest.approx(centre, rel=1e-9)
+                elif distance >= 5.0 and lateral != 0.0:
+                    assert (distance - centre) / distance > 0.015  # what the centre would have said
+
+
+def test_a_vehicle_drawing_alongside_stays_warned() -> None:
+    """A car overtaking in the next lane behind a rear camera at 7 m/s: once its box runs out of
+    the image's side, its bottom row no longer shows its near face (the range measured there sticks
+    near 1 m). The range coasts on the filter through 0 instead, and the warning stays at level 3
+    while the car is alongside; a car only ever seen cut (coming into view) is measured as it is."""
+    params = WarningParams()
+    risk = RiskEstimator(params, facing="rear", image_width=640)
+    levels, ranges = [], []
+    for i in range(90):
+        t = i / 30
+        truth = 12.0 - 7.0 * t
+        cut = truth < 1.5
+        box = (0.0, 100.0, 200.0, 300.0) if cut else (150.0, 100.0, 300.0, 200.0)
+        measured = max(truth, 1.0) if not cut else 1.0  # the cut box's bottom: a stuck range
+        result = risk.update([_Track(1, box)], lambda px, d=measured: (d, 3.5), None, 0.0, round(t * 1e9))
+        levels.append(result.level)
+        ranges.append(result.objects[0].distance_m)
+        if cut:
+            assert result.objects[0].distance_m == pytest.approx(truth, abs=0.6)
+    assert all(level == 3 for level, d in zip(levels, ranges, strict=True) if d < 5.0)
+    assert min(ranges) < -3.0  # it went on past the camera
+    entering = RiskEstimator(params, facing="rear", image_width=640)
+    for i, d in enumerate((9.0, 8.5, 8.0)):  # cut from its first frame: measured, not coasted
+        result = entering.update(
+            [_Track(2, (0.0, 100.0, 80.0, 200.0))], lambda px, d=d: (d, 3.5), None, 0.0, i * 33_333_333
+        )
+    assert result.objects[0].distance_m == pytest.approx(8.0, abs=0.5)

@@ -8,6 +8,7 @@ renderer's defaults (see the stages' docstrings); the bundled drives (seed 0) on
 from __future__ import annotations
 
 import json
+from dataclasses import dataclass
 from pathlib import Path
 
 import numpy as np
@@ -22,9 +23,11 @@ from replay.stacks.blindspot.evaluate import (
     relative_distance_errors,
     relative_ttc_errors,
 )
+from replay.stacks.blindspot.truth import true_level
 from replay.variants import load_variant
 from stages.blindspot.lane_accuracy import sample_polyline_at_rows, tusimple_accuracy
 from stages.blindspot.vanishing import ground_distance
+from stages.blindspot.warning import RiskEstimator, WarningParams
 from tests.conftest import RECORDINGS, ROOT, blueprint_views, run_cli
 
 VARIANTS = ("bsd_baseline", "bsd_proposed")
@@ -165,10 +168,57 @@ def test_distance_and_ttc_against_truth(matches: dict) -> None:  # type: ignore[
         print(text)
 
 
+@dataclass(frozen=True)
+class _TrueTrack:
+    track_id: int
+    box: tuple[float, float, float, float]
+    class_name: str = "car"
+
+
+@pytest.mark.parametrize("drive", ["synth_bsd_highway.mcap", "synth_fcw_pitching.mcap"])
+def test_warning_formulas_meet_the_bounds_on_exact_inputs(drive: str) -> None:
+    """Formulas 6 and 11-13 as the stack runs them (contact pixel, range filter, t_C, zones,
+    levels), fed each visible vehicle's true box and the true pitch: the issue's three bounds hold
+    (distance within 5 % up to 30 m and t_C within 10 % under 4 s on >= 90 %, W_C on >= 95 % of
+    frames). So what keeps the stack from them end to end is its inputs, the detector's boxes and
+    the estimated pitch (``bench/bench_ranging.py`` splits the two). Zones here are the fixed
+    lateral bands, right on these straight drives (on a curve or a lane change the lanes decide)."""
+    recording = open_recording(RECORDINGS / drive)
+    camera = recording.camera
+    assert camera is not None
+    params = WarningParams(**dict(dict(load_variant("bsd_proposed").stages)["collision"]))
+    principal = None if camera.distortion_model == "none" else (camera.cx, camera.cy)
+    risk = RiskEstimator(params, camera.facing, principal, camera.width)
+    found, agree = [], []
+    for frame in recording.frames():
+        truth = frame.ground_truth
+        assert truth is not None and truth.pitch_rad is not None
+
+        def project(pixel: tuple[float, float], pitch: float = truth.pitch_rad) -> tuple[float, float] | None:
+            distance, lateral = ground_distance(camera, pixel, pitch)
+            return (distance, lateral) if np.isfinite(distance) else None
+
+        tracks = [_TrueTrack(o.track_id, o.box_xyxy) for o in truth.objects if o.visible]
+        result = risk.update(tracks, project, None, truth.pitch_rad, frame.timestamp_ns)
+        found += match_objects(result, truth)
+        agree.append(result.level == true_level(truth, params, camera.facing))
+    distance, ttc = relative_distance_errors(found), relative_ttc_errors(found)
+    print(
+        f"{drive}: exact inputs: distance within 5 % {np.mean(distance <= 0.05):.1%} ({len(distance)}), "
+        f"t_C within 10 % {np.mean(ttc <= 0.1) if len(ttc) else float('nan'):.1%} ({len(ttc)}), "
+        f"W_C {np.mean(agree):.1%}"
+    )
+    assert len(distance) > 100 and np.mean(distance <= 0.05) >= 0.9
+    assert camera.facing == "front" or (len(ttc) > 50 and np.mean(ttc <= 0.10) >= 0.9)
+    assert np.mean(agree) >= 0.95
+
+
 # The issue's bounds, not met by box-bottom ranging at 640x360 with this detector: the detector's
 # box bottoms are off by a median 1.7-2 px, and at 30 m one pixel of row is 4.5 % of the range on
 # the front camera (0.74 px/m) and 13 % on the 140-degree rear fisheye (0.28 px/m). Strict: they
-# fail loudly the day they pass, so the bound is then asserted for real.
+# fail loudly the day they pass, so the bound is then asserted for real. Fed the true boxes and the
+# true pitch, the same formulas meet them (test_warning_formulas_meet_the_bounds_on_exact_inputs);
+# bench/bench_ranging.py splits the gap between the boxes and the pitch.
 GAP = "box-bottom ranging at 640x360: 1 px of box bottom is 4.5-13 % of a 30 m range"
 
 

@@ -4,7 +4,10 @@ Per tracked object:
 
 - distance ``d_n``: the ground-plane range of the box's bottom centre, undistorted and projected
   with the current pitch (formula 6, ``stages/blindspot/vanishing.py``); for a rear camera the range
-  behind the ego vehicle.
+  behind the ego vehicle. Through a lens that bends rows (fisheye, barrel) the bottom centre is
+  not on the vehicle's near face: ``contact_pixel`` takes the face's outer corner there. A box seen
+  whole that then runs out of the image's side measures no range (its face is passing the camera):
+  the range coasts on the track's filter, through 0 for a vehicle drawing alongside.
 - relative speed ``v_rel = (d_n - d_{n-1}) * f`` (formula 11, f the frame rate). The raw difference
   of two noisy ranges is useless at 30 fps (1 px of box jitter at 20 m is ~0.5 m, i.e. 15 m/s), so,
   as the paper smooths it by the track's filter, each track carries a constant-velocity Kalman
@@ -128,6 +131,30 @@ class CollisionRisk:
         return min(ranked, key=lambda o: (-o.level, o.distance_m))
 
 
+def contact_pixel(
+    box: tuple[float, float, float, float], principal_point: tuple[float, float] | None = None
+) -> tuple[float, float]:
+    """The pixel whose road range is the vehicle's: where its near face meets the box's bottom row.
+
+    The near face's foot is a road line at one range, and the range of an image point depends on
+    its undistorted row alone. Through a pinhole every row is one range, so any point of the bottom
+    row will do: the bottom centre, as the paper takes. A barrel or fisheye lens bends each row
+    about the principal point: above its row, points further out undistort further up, i.e.
+    farther away, so the face's foot touches the box's bottom row at its outer end, and the bottom
+    centre (nearer the middle) reads short. On the rendered rear fisheye (140 degrees), vehicles in
+    the next lanes at 5-30 m, true boxes and true pitch: median error -0.55 m with the centre,
+    +0.03 m at the outer end (seeds 0-2, ``bench/bench_ranging.py``). Below the principal row the
+    foot touches at the face's inner corner, which the box does not show (the vehicle's side runs on
+    inwards), so the centre is kept there (median +0.01 m within 5 m). ``principal_point`` None:
+    the centre.
+    """
+    x0, _, x1, bottom = box
+    if principal_point is None or bottom >= principal_point[1]:
+        return ((x0 + x1) / 2.0, bottom)
+    cx = principal_point[0]
+    return (x0 if abs(x0 - cx) > abs(x1 - cx) else x1, bottom)
+
+
 class _RangeFilter:
     """Constant-velocity Kalman filter over (range d, its rate v_rel), one per track."""
 
@@ -150,6 +177,14 @@ class _RangeFilter:
         self.kf.R = np.array([[(self.params.range_noise_fraction * max(distance, 1.0)) ** 2]])
         self.kf.update(np.array([[distance]]))
         self.last_distance = distance
+        return float(self.kf.x[0, 0]), float(self.kf.x[1, 0])
+
+    def coast(self, dt: float) -> tuple[float, float]:
+        """The predicted (range, rate) ``dt`` seconds on, with nothing measured."""
+        self.kf.F = np.array([[1.0, dt], [0.0, 1.0]])
+        q = self.params.accel_noise_mps2**2
+        self.kf.Q = q * np.array([[dt**4 / 4, dt**3 / 2], [dt**3 / 2, dt**2]])
+        self.kf.predict()
         return float(self.kf.x[0, 0]), float(self.kf.x[1, 0])
 
 
@@ -196,9 +231,18 @@ def zone_from_lateral(lateral_m: float, lane_width_m: float, facing: str) -> str
 class RiskEstimator:
     """Formulas 11-13 over the tracks of each frame; one range filter per track id."""
 
-    def __init__(self, params: WarningParams, facing: str = "front") -> None:
+    def __init__(
+        self,
+        params: WarningParams,
+        facing: str = "front",
+        principal_point: tuple[float, float] | None = None,
+        image_width: int | None = None,
+    ) -> None:
         self.params = params
         self.facing = facing
+        self.principal_point = principal_point  # the lens's centre, px (contact_pixel); None: a pinhole
+        self.image_width = image_width  # boxes at its left or right border are cut (None: never)
+        self._lateral: dict[int, float] = {}
         self.zones = params.zones_for(facing)
         self._filters: dict[int, _RangeFilter] = {}
         self._last_ns: int | None = None
@@ -224,8 +268,19 @@ class RiskEstimator:
             track_id = int(track.track_id)  # type: ignore[attr-defined]
             box = tuple(float(v) for v in track.box)  # type: ignore[attr-defined]
             alive.add(track_id)
-            bottom = ((box[0] + box[2]) / 2.0, box[3])
-            ground = project(bottom)
+            bottom = ((box[0] + box[2]) / 2.0, box[3])  # zones: where the vehicle is across the road
+            ground = project(contact_pixel(box, self.principal_point))
+            previous = self._filters.get(track_id)
+            cut = self._cut(box)
+            if previous is not None and cut and track_id in self._lateral:
+                # A box seen whole now runs out of the image: its bottom is no longer the near
+                # face's foot (a vehicle drawing alongside, its face passing the camera). The range
+                # coasts on the filter, below 0 once the face is level with the camera (the blind
+                # spot itself). A vehicle only ever seen cut (coming into view) is measured as it is.
+                distance, v_rel = previous.coast(dt)
+                lateral = self._lateral.get(track_id, ground[1] if ground is not None else 0.0)
+                objects.append(self._risk(track, box, bottom, boundaries, distance, lateral, None, v_rel))
+                continue
             if ground is None or not (0 < ground[0] <= self.params.max_range_m):
                 self._filters.pop(track_id, None)
                 objects.append(
@@ -235,7 +290,8 @@ class RiskEstimator:
                 )
                 continue
             distance, lateral = ground
-            previous = self._filters.get(track_id)
+            if not cut:
+                self._lateral[track_id] = lateral  # its last lateral offset seen whole
             if previous is None:
                 previous = self._filters[track_id] = _RangeFilter(distance, self.params)
                 v_raw = None
@@ -243,37 +299,56 @@ class RiskEstimator:
             else:
                 v_raw = (distance - previous.last_distance) / dt  # formula 11, f = 1 / dt
                 distance, v_rel = previous.update(distance, dt)
-            closing = -v_rel if v_rel is not None else 0.0
-            ttc = distance / closing if closing > self.params.min_closing_mps else None  # formula 12
-            zone, source = None, "fixed"
-            if boundaries is not None:
-                zone = zone_from_boundaries(bottom[0], boundaries(bottom[1]), self.facing)
-                source = "lanes" if zone is not None or _has_ego(boundaries(bottom[1])) else "fixed"
-            if source == "fixed":
-                zone = zone_from_lateral(lateral, self.params.lane_width_m, self.facing)
-            level = 0
-            if zone in self.zones and ttc is not None:
-                level = warning_level(distance, ttc, self.params)
-            objects.append(
-                ObjectRisk(
-                    track_id,
-                    box,
-                    track.class_name,
-                    distance,
-                    lateral,
-                    v_raw,
-                    v_rel,
-                    ttc,
-                    zone,
-                    source,
-                    level,  # type: ignore[attr-defined]
-                )
-            )
+            objects.append(self._risk(track, box, bottom, boundaries, distance, lateral, v_raw, v_rel))
         for gone in set(self._filters) - alive:
             del self._filters[gone]
+        for gone in set(self._lateral) - alive:
+            del self._lateral[gone]
         level = max((o.level for o in objects), default=0)
         warning_ids = tuple(o.track_id for o in objects if o.level == level and level > 0)
         return CollisionRisk(tuple(objects), level, self.zones, pitch_rad, warning_ids)
+
+    def _cut(self, box: tuple[float, float, float, float]) -> bool:
+        """The box touches the image's left or right border (within a pixel)."""
+        return self.image_width is not None and (box[0] <= 1.0 or box[2] >= self.image_width - 1.0)
+
+    def _risk(
+        self,
+        track: object,
+        box: tuple[float, float, float, float],
+        bottom: tuple[float, float],
+        boundaries: BoundaryLookup | None,
+        distance: float,
+        lateral: float,
+        v_raw: float | None,
+        v_rel: float | None,
+    ) -> ObjectRisk:
+        """Formulas 12-13 for one object with its range and rate: t_C, zone and level."""
+        closing = -v_rel if v_rel is not None else 0.0
+        ttc = distance / closing if closing > self.params.min_closing_mps else None  # formula 12
+        zone, source = None, "fixed"
+        if boundaries is not None:
+            zone = zone_from_boundaries(bottom[0], boundaries(bottom[1]), self.facing)
+            source = "lanes" if zone is not None or _has_ego(boundaries(bottom[1])) else "fixed"
+        if source == "fixed":
+            zone = zone_from_lateral(lateral, self.params.lane_width_m, self.facing)
+        level = 0
+        if zone in self.zones and ttc is not None:
+            level = warning_level(distance, ttc, self.params)
+        track_id = int(track.track_id)  # type: ignore[attr-defined]
+        return ObjectRisk(
+            track_id,
+            box,
+            track.class_name,
+            distance,
+            lateral,
+            v_raw,
+            v_rel,
+            ttc,
+            zone,
+            source,
+            level,  # type: ignore[attr-defined]
+        )
 
 
 def _has_ego(boundaries: dict[str, float]) -> bool:

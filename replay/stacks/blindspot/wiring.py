@@ -42,6 +42,13 @@ def _camera(ctx: FrameContext) -> CameraModel:
     return camera
 
 
+def _principal_point(camera: CameraModel) -> tuple[float, float] | None:
+    """Where the lens bends rows about (``warning.contact_pixel``), or None for a pinhole."""
+    if camera.distortion_model == "none":
+        return None
+    return (camera.cx, camera.cy)
+
+
 def boundaries_at(lanes: LaneResult | None):  # type: ignore[no-untyped-def]
     """A lookup row -> {role: x in input-frame pixels} over the tracked boundaries, or None."""
     if lanes is None:
@@ -165,7 +172,9 @@ def _collision(params: WarningParams, earlier: dict[str, Any]) -> StageRunner:
     def run(ctx: FrameContext) -> CollisionRisk:
         camera = _camera(ctx)
         if "risk" not in state:
-            state["risk"] = RiskEstimator(params, facing=camera.facing)
+            state["risk"] = RiskEstimator(
+                params, camera.facing, _principal_point(camera), image_width=ctx.frame.image.shape[1]
+            )
         lanes: LaneResult | None = ctx.results.get("lanes")
         vanishing: VanishingPoint | None = ctx.results.get("vanishing")
         # The pitch of formula 6: theta_n when the variant fixes it (held over frames without a

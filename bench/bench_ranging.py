@@ -1,0 +1,146 @@
+"""Seed 001: what limits distance, TTC and the warning level. The same formulas 6 and 11-13
+(``stages/blindspot/warning.py``, its range filter and zones) are fed four ways on each drive:
+
+- boxes: the stack's tracked detector boxes, or the drive's true vehicle boxes (ids from the truth);
+- pitch: the stack's own theta_n (``bsd_proposed``), or the drive's true pitch.
+
+Per drive and way it prints the issue's three quantities: ranges within 5 % of the truth (true
+distance <= 30 m), t_C within 10 % where the true TTC < 4 s, and frames whose W_C equals the true
+level. The first way ("detector, estimated") is what ships; the others say which error keeps it
+from the bounds (90 % / 90 % / 95 %).
+
+    python bench/bench_ranging.py                     # the bundled drives (seed 0)
+    python bench/bench_ranging.py --seeds 1 2         # also drives rendered here (about 1 min each)
+    python bench/bench_ranging.py --model PATH --format yolox   # another detector (e.g. YOLOX-Nano)
+"""
+
+from __future__ import annotations
+
+import argparse
+import sys
+import tempfile
+from dataclasses import dataclass, replace
+from pathlib import Path
+from typing import Any
+
+import numpy as np
+
+ROOT = Path(__file__).resolve().parent.parent
+sys.path.insert(0, str(ROOT))
+
+from replay.pipeline import Pipeline  # noqa: E402
+from replay.readers import open_recording  # noqa: E402
+from replay.stacks.blindspot.evaluate import (  # noqa: E402
+    match_objects,
+    relative_distance_errors,
+    relative_ttc_errors,
+)
+from replay.stacks.blindspot.wiring import boundaries_at  # noqa: E402
+from replay.synth import make_scenario  # noqa: E402
+from replay.synth_io import write_synthetic_drive  # noqa: E402
+from replay.variants import Variant, load_variant  # noqa: E402
+from stages.blindspot.vanishing import ground_distance  # noqa: E402
+from stages.blindspot.warning import RiskEstimator, WarningParams  # noqa: E402
+
+BUNDLED = ("synth_fcw_pitching.mcap", "synth_bsd_highway.mcap")
+SCENARIOS = ("fcw_pitching", "bsd_highway")
+WAYS = (("detector", "estimated"), ("detector", "true"), ("true", "estimated"), ("true", "true"))
+
+
+@dataclass(frozen=True)
+class TrueTrack:
+    """A true vehicle shaped as a track for RiskEstimator."""
+
+    track_id: int
+    box: tuple[float, float, float, float]
+    class_name: str
+
+
+def _with_detector(variant: Variant, model: str, fmt: str) -> Variant:
+    extra: dict[str, Any] = {"model": model, "format": fmt}
+    if fmt == "yolox":  # YOLOX-Nano's input, as replay/stacks/cascade/teacher.py runs it
+        extra |= {"input_width": 416, "input_height": 416, "pixel_scale": 1.0, "pad_value": 114.0}
+    stages = tuple((n, {**v, **extra} if n == "detector" else v) for n, v in variant.stages)
+    return replace(variant, stages=stages)
+
+
+def measure(path: Path, variant: Variant) -> dict[tuple[str, str], tuple[float, float, float, int]]:
+    recording = open_recording(path)
+    camera = recording.camera
+    assert camera is not None, f"{path}: a synthetic drive carries its camera"
+    pipeline = Pipeline(variant, camera)
+    params = WarningParams(**dict(dict(variant.stages)["collision"]))
+    principal = None if camera.distortion_model == "none" else (camera.cx, camera.cy)
+    estimators = {way: RiskEstimator(params, camera.facing, principal, camera.width) for way in WAYS}
+    matches: dict[tuple[str, str], list] = {way: [] for way in WAYS}  # type: ignore[type-arg]
+    agree: dict[tuple[str, str], list[bool]] = {way: [] for way in WAYS}
+    for frame in recording.frames():
+        results = pipeline.process(frame)
+        truth = frame.ground_truth
+        assert truth is not None and truth.pitch_rad is not None
+        true_level = results["collision"].true_level
+        lookup = boundaries_at(results.get("lanes"))
+        true_tracks = [TrueTrack(o.track_id, o.box_xyxy, o.label) for o in truth.objects if o.visible]
+        for boxes, pitch_source in WAYS:
+            pitch = results["vanishing"].pitch_rad if pitch_source == "estimated" else truth.pitch_rad
+            tracks = results["tracking"].tracks if boxes == "detector" else true_tracks
+
+            def project(pixel: tuple[float, float], pitch: float = pitch) -> tuple[float, float] | None:
+                distance, lateral = ground_distance(camera, pixel, pitch)
+                return (distance, lateral) if np.isfinite(distance) else None
+
+            risk = estimators[(boxes, pitch_source)].update(
+                tracks, project, lookup, pitch, frame.timestamp_ns
+            )
+            matches[(boxes, pitch_source)] += match_objects(risk, truth)
+            agree[(boxes, pitch_source)].append(risk.level == true_level)
+    out = {}
+    for way in WAYS:
+        distance = relative_distance_errors(matches[way])
+        ttc = relative_ttc_errors(matches[way])
+        out[way] = (
+            float(np.mean(distance <= 0.05)) if len(distance) else float("nan"),
+            float(np.mean(ttc <= 0.10)) if len(ttc) else float("nan"),
+            float(np.mean(agree[way])),
+            len(distance),
+        )
+    return out
+
+
+def main() -> int:
+    parser = argparse.ArgumentParser(
+        description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter
+    )
+    parser.add_argument("--seeds", type=int, nargs="*", default=[], help="also render these seeds")
+    parser.add_argument("--model", default=None, help="detector model (default: the variant's FastestDet)")
+    parser.add_argument("--format", default="fastestdet", help="the model's output format")
+    args = parser.parse_args()
+    variant = load_variant("bsd_proposed")
+    if args.model:
+        variant = _with_detector(variant, args.model, args.format)
+    drives = [
+        (f"{name} seed 0", ROOT / "recordings" / file) for name, file in zip(SCENARIOS, BUNDLED, strict=True)
+    ]
+    with tempfile.TemporaryDirectory() as tmp:
+        for seed in args.seeds:
+            for name in SCENARIOS:
+                path = Path(tmp) / f"{name}_{seed}.mcap"
+                write_synthetic_drive(make_scenario(name, seed), path)
+                drives.append((f"{name} seed {seed}", path))
+        model = args.model or "fastestdet (bundled)"
+        print(f"bsd_proposed's formulas 6, 11-13 fed four ways; detector {model}")
+        print(
+            "| drive | boxes | pitch | distance within 5 % (<= 30 m) "
+            "| t_C within 10 % (TTC < 4 s) | W_C = truth | ranges |"
+        )
+        print("|---|---|---|---|---|---|---|")
+        for label, path in drives:
+            for (boxes, pitch), (d5, t10, level, n) in measure(path, variant).items():
+                ttc = "-" if np.isnan(t10) else f"{t10:.0%}"
+                print(f"| {label} | {boxes} | {pitch} | {d5:.0%} | {ttc} | {level:.1%} | {n} |")
+    print("bounds: 90 % / 90 % / 95 % (the issue)")
+    return 0
+
+
+if __name__ == "__main__":
+    raise SystemExit(main())
