@@ -147,13 +147,16 @@ def _face_box(camera: CameraModel, distance: float, lateral: float) -> tuple[flo
     return (px[:, 0].min(), px[:, 1].min(), px[:, 0].max(), px[:, 1].max())
 
 
-@pytest.mark.parametrize("pitch", [0.27, 0.33])
-def test_contact_pixel_ranges_a_fisheye_box_at_its_near_face(pitch: float) -> None:
-    """The rendered drives' 140-degree rear fisheye (two mounting pitches): a vehicle in the next
-    lane, boxed exactly. The bottom centre reads its range short by 1.8-5.5 % (the lens bends the
-    row); the face's outer end is within 1.5 % of the truth from 3 to 30 m (at most 1.1 %), in the
-    next lanes and behind. Through a pinhole the two agree."""
-    fisheye = replace(rear_fisheye_camera(np.random.default_rng(0)), pitch_rad=pitch)
+@pytest.mark.parametrize(("pitch", "height"), [(0.27, 1.0), (0.33, 1.0), (0.30, 1.5)])
+def test_contact_pixel_ranges_a_fisheye_box_at_its_near_face(pitch: float, height: float) -> None:
+    """The rendered drives' 140-degree rear fisheye (two mounting pitches, and an SUV's 1.5 m
+    mounting height, which the drives do not have): a vehicle in the next lane, boxed exactly. From
+    10 m on the bottom centre reads its range short by 1.3-5.5 % (the lens bends the row); the
+    face's outer end is within 1.5 % of the truth from 3 to 30 m (at most 1.1 %), in the next lanes
+    and behind. Through a pinhole the two agree."""
+    fisheye = replace(
+        rear_fisheye_camera(np.random.default_rng(0)), pitch_rad=pitch, mounting_height_m=height
+    )
     pinhole = CameraModel.from_fov(640, 360, 90.0)
     for camera in (fisheye, pinhole):
         principal = (camera.cx, camera.cy) if camera.distortion_model != "none" else None
@@ -169,8 +172,8 @@ def test_contact_pixel_ranges_a_fisheye_box_at_its_near_face(pitch: float) -> No
                 )
                 if camera is pinhole:
                     assert contact == pytest.approx(centre, rel=1e-9)
-                elif distance >= 5.0 and lateral != 0.0:
-                    assert (distance - centre) / distance > 0.015  # what the centre would have said
+                elif distance >= 10.0 and lateral != 0.0:
+                    assert (distance - centre) / distance > 0.01  # what the centre would have said
 
 
 def test_a_vehicle_drawing_alongside_stays_warned() -> None:
