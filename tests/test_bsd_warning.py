@@ -203,3 +203,28 @@ def test_a_vehicle_drawing_alongside_stays_warned() -> None:
             [_Track(2, (0.0, 100.0, 80.0, 200.0))], lambda px, d=d: (d, 3.5), None, 0.0, i * 33_333_333
         )
     assert result.objects[0].distance_m == pytest.approx(8.0, abs=0.5)
+
+
+def test_a_young_range_filter_gives_no_ttc() -> None:
+    """A car 25 m ahead at the same speed, its ranges jittering by +-1 m (1 px of box bottom there
+    on a 640 px front camera). Without ``min_track_s`` the young filter's rate is that jitter: a
+    t_C under 4 s within 0.1 s for a car that is not closing at all. With 0.5 s no t_C comes before
+    the filter is half a second old, and after it the rate has settled: no warning."""
+    ranges = 25.0 + np.random.default_rng(0).uniform(-1.0, 1.0, 60)
+    first_ttc = {}
+    for min_track_s in (0.0, 0.5):
+        risk = RiskEstimator(WarningParams(zones=("ego",), min_track_s=min_track_s), facing="front")
+        levels, early = [], []
+        for i, measured in enumerate(ranges):
+            t = i / 30
+            box = (300, 200, 340, 230)
+            result = risk.update([_Track(1, box)], lambda px, d=measured: (d, 0.0), None, 0.0, round(t * 1e9))
+            levels.append(result.level)
+            if t < 0.5 and result.objects[0].ttc_s is not None:
+                early.append(result.objects[0].ttc_s)
+        first_ttc[min_track_s] = min(early, default=None)
+        if min_track_s > 0:
+            assert not early and max(levels) == 0
+    assert first_ttc[0.0] is not None and first_ttc[0.0] < 4.0  # what the gate holds back
+    with pytest.raises(ValueError):
+        WarningParams(min_track_s=-1.0)

@@ -251,10 +251,10 @@ def test_warning_level_against_truth(highway_run: Path, pitching_run: Path) -> N
             print(f"{run_path.name} {variant}: W_C equals the true level on {agree:.1%} of frames")
 
 
-@pytest.mark.xfail(strict=True, reason=GAP + "; t_C from noisy ranges dips under Tt3 for a few frames")
 def test_no_false_warning_following_ahead(pitching_run: Path) -> None:
     """The front drive has no true warning (the lead car closes at 1.2-1.8 m/s from 30 m): the
-    proposed stack should agree with the truth on >= 95 % of frames (the issue's bound)."""
+    proposed stack agrees with the truth on >= 95 % of frames (the issue's bound; 96.7 %, 90.8 %
+    before a young range filter stopped giving t_C, ``WarningParams.min_track_s``)."""
     level, true = _levels(pitching_run, "bsd_proposed")
     assert not true.any()
     assert np.mean(level == true) >= 0.95

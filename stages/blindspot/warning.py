@@ -12,7 +12,13 @@ Per tracked object:
   of two noisy ranges is useless at 30 fps (1 px of box jitter at 20 m is ~0.5 m, i.e. 15 m/s), so,
   as the paper smooths it by the track's filter, each track carries a constant-velocity Kalman
   filter over (d, v_rel); the raw formula-11 value is kept in the result for display.
-- ``t_C = d_rel / v_rel`` (formula 12) for an approaching object (``v_rel < 0``), else none.
+- ``t_C = d_rel / v_rel`` (formula 12) for an approaching object (``v_rel < 0``), else none; and
+  none from a range filter younger than ``min_track_s`` (ours, 0.5 s in the variants). The filter
+  starts at v_rel = 0 with a loose rate, so its first few rates are the box's jitter: at 25 m, 1 px
+  of box bottom is ~1 m, over 0.2 s a fake 5 m/s. On the front drives (seeds 1-2, where it was
+  chosen) the false caution frames behind a car closing at 1.5 m/s went from 12-14 % to none; on
+  the bundled seed 0 W_C agreement went from 90.8 to 96.7 %. The cost: no t_C in a vehicle's first
+  half second of ranges (the rear drives' first true level-1 frame came 0.2 s late on one seed).
 - ``W_C`` (formula 13): level 3 when ``t_C < Tt1`` or ``d < Td1``, level 2 when ``t_C < Tt2`` or
   ``d < Td2``, level 1 when ``t_C < Tt3`` or ``d < Td3``, else 0; all six in the variant file.
   The paper gives the three levels but not the numbers; our defaults (1.5 / 2.5 / 3.5 s and
@@ -51,6 +57,7 @@ class WarningParams:
     Td2: float = 10.0  # m, level 2
     Td3: float = 15.0  # m, level 1
     min_closing_mps: float = 0.5  # slower closing is "not approaching" (noise, same speed)
+    min_track_s: float = 0.0  # a range filter younger than this gives no t_C yet
     max_range_m: float = 80.0  # ranges beyond this (near the horizon) are not trusted
     # Zones warned about: "auto" = the adjacent lanes for a rear camera, the ego lane for a front one.
     zones: str | tuple[str, ...] = "auto"
@@ -75,6 +82,8 @@ class WarningParams:
         object.__setattr__(self, "zones", zones)
         if self.accel_noise_mps2 <= 0 or self.range_noise_fraction <= 0:
             raise ValueError("accel_noise_mps2 and range_noise_fraction must be positive")
+        if self.min_track_s < 0:
+            raise ValueError(f"min_track_s must be >= 0, got {self.min_track_s}")
 
     def zones_for(self, facing: str) -> tuple[str, ...]:
         if self.zones == "auto":
@@ -166,9 +175,11 @@ class _RangeFilter:
         self.kf = kf
         self.params = params
         self.last_distance = distance
+        self.age_s = 0.0  # time since the first range
 
     def update(self, distance: float, dt: float) -> tuple[float, float]:
         """The filtered (range, rate) after measuring ``distance`` ``dt`` seconds after the last one."""
+        self.age_s += dt
         self.kf.F = np.array([[1.0, dt], [0.0, 1.0]])  # d' = d + v dt
         q = self.params.accel_noise_mps2**2  # white acceleration noise, discretised
         self.kf.Q = q * np.array([[dt**4 / 4, dt**3 / 2], [dt**3 / 2, dt**2]])
@@ -181,6 +192,7 @@ class _RangeFilter:
 
     def coast(self, dt: float) -> tuple[float, float]:
         """The predicted (range, rate) ``dt`` seconds on, with nothing measured."""
+        self.age_s += dt
         self.kf.F = np.array([[1.0, dt], [0.0, 1.0]])
         q = self.params.accel_noise_mps2**2
         self.kf.Q = q * np.array([[dt**4 / 4, dt**3 / 2], [dt**3 / 2, dt**2]])
@@ -299,7 +311,10 @@ class RiskEstimator:
             else:
                 v_raw = (distance - previous.last_distance) / dt  # formula 11, f = 1 / dt
                 distance, v_rel = previous.update(distance, dt)
-            objects.append(self._risk(track, box, bottom, boundaries, distance, lateral, v_raw, v_rel))
+            settled = previous.age_s >= self.params.min_track_s
+            objects.append(
+                self._risk(track, box, bottom, boundaries, distance, lateral, v_raw, v_rel, settled)
+            )
         for gone in set(self._filters) - alive:
             del self._filters[gone]
         for gone in set(self._lateral) - alive:
@@ -322,10 +337,12 @@ class RiskEstimator:
         lateral: float,
         v_raw: float | None,
         v_rel: float | None,
+        settled: bool = True,
     ) -> ObjectRisk:
         """Formulas 12-13 for one object with its range and rate: t_C, zone and level."""
         closing = -v_rel if v_rel is not None else 0.0
-        ttc = distance / closing if closing > self.params.min_closing_mps else None  # formula 12
+        approaching = settled and closing > self.params.min_closing_mps
+        ttc = distance / closing if approaching else None  # formula 12
         zone, source = None, "fixed"
         if boundaries is not None:
             zone = zone_from_boundaries(bottom[0], boundaries(bottom[1]), self.facing)
