@@ -177,13 +177,16 @@ class _RangeFilter:
         self.last_distance = distance
         self.age_s = 0.0  # time since the first range
 
-    def update(self, distance: float, dt: float) -> tuple[float, float]:
-        """The filtered (range, rate) after measuring ``distance`` ``dt`` seconds after the last one."""
+    def _predict(self, dt: float) -> None:
         self.age_s += dt
         self.kf.F = np.array([[1.0, dt], [0.0, 1.0]])  # d' = d + v dt
         q = self.params.accel_noise_mps2**2  # white acceleration noise, discretised
         self.kf.Q = q * np.array([[dt**4 / 4, dt**3 / 2], [dt**3 / 2, dt**2]])
         self.kf.predict()
+
+    def update(self, distance: float, dt: float) -> tuple[float, float]:
+        """The filtered (range, rate) after measuring ``distance`` ``dt`` seconds after the last one."""
+        self._predict(dt)
         # Range noise grows with range: 1 px of box bottom is worth d^2 / (f h) metres.
         self.kf.R = np.array([[(self.params.range_noise_fraction * max(distance, 1.0)) ** 2]])
         self.kf.update(np.array([[distance]]))
@@ -192,11 +195,7 @@ class _RangeFilter:
 
     def coast(self, dt: float) -> tuple[float, float]:
         """The predicted (range, rate) ``dt`` seconds on, with nothing measured."""
-        self.age_s += dt
-        self.kf.F = np.array([[1.0, dt], [0.0, 1.0]])
-        q = self.params.accel_noise_mps2**2
-        self.kf.Q = q * np.array([[dt**4 / 4, dt**3 / 2], [dt**3 / 2, dt**2]])
-        self.kf.predict()
+        self._predict(dt)
         return float(self.kf.x[0, 0]), float(self.kf.x[1, 0])
 
 
@@ -254,7 +253,7 @@ class RiskEstimator:
         self.facing = facing
         self.principal_point = principal_point  # the lens's centre, px (contact_pixel); None: a pinhole
         self.image_width = image_width  # boxes at its left or right border are cut (None: never)
-        self._lateral: dict[int, float] = {}
+        self._lateral: dict[int, float] = {}  # per track seen whole: its last lateral offset then
         self.zones = params.zones_for(facing)
         self._filters: dict[int, _RangeFilter] = {}
         self._last_ns: int | None = None
@@ -290,8 +289,20 @@ class RiskEstimator:
                 # coasts on the filter, below 0 once the face is level with the camera (the blind
                 # spot itself). A vehicle only ever seen cut (coming into view) is measured as it is.
                 distance, v_rel = previous.coast(dt)
-                lateral = self._lateral.get(track_id, ground[1] if ground is not None else 0.0)
-                objects.append(self._risk(track, box, bottom, boundaries, distance, lateral, None, v_rel))
+                settled = previous.age_s >= self.params.min_track_s
+                objects.append(
+                    self._risk(
+                        track,
+                        box,
+                        bottom,
+                        boundaries,
+                        distance,
+                        self._lateral[track_id],
+                        None,
+                        v_rel,
+                        settled,
+                    )
+                )
                 continue
             if ground is None or not (0 < ground[0] <= self.params.max_range_m):
                 self._filters.pop(track_id, None)
@@ -337,7 +348,7 @@ class RiskEstimator:
         lateral: float,
         v_raw: float | None,
         v_rel: float | None,
-        settled: bool = True,
+        settled: bool,
     ) -> ObjectRisk:
         """Formulas 12-13 for one object with its range and rate: t_C, zone and level."""
         closing = -v_rel if v_rel is not None else 0.0
