@@ -12,6 +12,7 @@ from the bounds (90 % / 90 % / 95 %).
     python bench/bench_ranging.py                     # the bundled drives (seed 0)
     python bench/bench_ranging.py --seeds 1 2         # also drives rendered here (about 1 min each)
     python bench/bench_ranging.py --model PATH --format yolox   # another detector (e.g. YOLOX-Nano)
+    python bench/bench_ranging.py --variant FILE --drives A.mcap B.mcap   # another variant, other drives
 """
 
 from __future__ import annotations
@@ -114,13 +115,19 @@ def main() -> int:
     parser.add_argument("--seeds", type=int, nargs="*", default=[], help="also render these seeds")
     parser.add_argument("--model", default=None, help="detector model (default: the variant's FastestDet)")
     parser.add_argument("--format", default="fastestdet", help="the model's output format")
+    parser.add_argument("--variant", default="bsd_proposed", help="a bundled variant name or a file")
+    parser.add_argument(
+        "--drives", nargs="*", default=None, help="synthetic drives (.mcap) instead of the bundled"
+    )
     args = parser.parse_args()
-    variant = load_variant("bsd_proposed")
+    variant = load_variant(args.variant)
     if args.model:
         variant = _with_detector(variant, args.model, args.format)
     drives = [
         (f"{name} seed 0", ROOT / "recordings" / file) for name, file in zip(SCENARIOS, BUNDLED, strict=True)
     ]
+    if args.drives is not None:
+        drives = [(Path(d).stem, Path(d)) for d in args.drives]
     with tempfile.TemporaryDirectory() as tmp:
         for seed in args.seeds:
             for name in SCENARIOS:
@@ -128,7 +135,7 @@ def main() -> int:
                 write_synthetic_drive(make_scenario(name, seed), path)
                 drives.append((f"{name} seed {seed}", path))
         model = args.model or "fastestdet (bundled)"
-        print(f"bsd_proposed's formulas 6, 11-13 fed four ways; detector {model}")
+        print(f"{variant.name}'s formulas 6, 11-13 fed four ways; detector {model}")
         print(
             "| drive | boxes | pitch | distance within 5 % (<= 30 m) "
             "| t_C within 10 % (TTC < 4 s) | W_C = truth | ranges |"

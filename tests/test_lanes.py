@@ -19,14 +19,17 @@ from __future__ import annotations
 
 import json
 from dataclasses import dataclass, replace
+from pathlib import Path
 
 import cv2
 import numpy as np
 import pytest
 
+from replay.pipeline import Pipeline
 from replay.readers import open_recording
 from replay.synth import LaneChange, make_scenario, synthesize
 from replay.synth.spec import Scenario
+from replay.variants import Variant
 from stages.blindspot.lane_accuracy import sample_polyline_at_rows, tusimple_accuracy
 from stages.blindspot.lane_fit import FitParams, fit_cubic_robust, vander
 from stages.blindspot.lane_markings import MarkingGeometry, MarkingParams, SearchWindow, detect_markings
@@ -292,3 +295,24 @@ def test_params_are_validated() -> None:
         VanishingParams(theta_alpha=0.0)
     with pytest.raises(ValueError):
         LaneTracker(LaneParams(), CameraModel.from_fov(640, 360)).update(np.zeros((100, 100), np.uint8))
+
+
+def test_the_pipeline_steps_the_lane_filters_by_the_frame_timestamps() -> None:
+    """At 15 fps the stack's lane stage advances its Kalman tracks by 1/15 s a frame (from the
+    timestamps), as a LaneTracker told the frame interval does: the same fits to the last digit.
+    Before, the wiring left dt at the 30 fps default at every frame rate."""
+    scenario = make_scenario("curved", seed=4, n_frames=12, fps=15.0)
+    variant = Variant("lanes_only", "", "blindspot", (("lanes", {}),), Path("lanes_only.toml"))
+    pipeline = Pipeline(variant, scenario.camera)
+    direct = LaneTracker(LaneParams(frame_interval_s=1.0 / 15.0), scenario.camera)
+    default_dt = LaneTracker(LaneParams(), scenario.camera)
+    gaps = []
+    for frame in synthesize(scenario):
+        fits = pipeline.process(frame)["lanes"].fits
+        want = direct.update(frame.image).fits
+        wrong = default_dt.update(frame.image).fits
+        for role, boundary in want.boundaries.items():
+            np.testing.assert_allclose(fits.boundaries[role].coefficients, boundary.coefficients, atol=1e-12)
+            if role in wrong.boundaries:
+                gaps.append(np.abs(np.subtract(wrong.boundaries[role].coefficients, boundary.coefficients)).max())
+    assert max(gaps) > 1e-6  # the frame interval matters: the 30 fps default gives other fits

@@ -74,15 +74,26 @@ def boundaries_at(lanes: LaneResult | None):  # type: ignore[no-untyped-def]
     return lookup
 
 
+def _seconds_since_last(state: dict[str, Any], ctx: FrameContext) -> float | None:
+    """The time since this stage's last frame, from the timestamps, so the lane filters hold at
+    any frame rate; None on the first frame (the stage's frame_interval_s)."""
+    now = ctx.frame.timestamp_ns
+    last = state.get("timestamp_ns")
+    state["timestamp_ns"] = now
+    return (now - last) * 1e-9 if last is not None and now > last else None
+
+
 def _lanes(params: LaneParams, earlier: dict[str, Any]) -> StageRunner:
-    state: dict[str, LaneTracker] = {}
+    state: dict[str, Any] = {}
 
     def run(ctx: FrameContext) -> LaneResult:
         if "tracker" not in state:
             state["tracker"] = LaneTracker(params, _camera(ctx))
+        dt_s = _seconds_since_last(state, ctx)
         # The colour frame: the marking search converts only the rows it samples (nothing else
         # in this stack reads the grey frame), 0.5 ms less at 1280x720 than ctx.gray.
-        return state["tracker"].update(ctx.frame.image)
+        tracker: LaneTracker = state["tracker"]
+        return tracker.update(ctx.frame.image, dt_s)
 
     return run
 
