@@ -314,5 +314,6 @@ def test_the_pipeline_steps_the_lane_filters_by_the_frame_timestamps() -> None:
         for role, boundary in want.boundaries.items():
             np.testing.assert_allclose(fits.boundaries[role].coefficients, boundary.coefficients, atol=1e-12)
             if role in wrong.boundaries:
-                gaps.append(np.abs(np.subtract(wrong.boundaries[role].coefficients, boundary.coefficients)).max())
+                gap = np.subtract(wrong.boundaries[role].coefficients, boundary.coefficients)
+                gaps.append(float(np.abs(gap).max()))
     assert max(gaps) > 1e-6  # the frame interval matters: the 30 fps default gives other fits
