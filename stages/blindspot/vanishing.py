@@ -38,6 +38,23 @@ Conventions and choices:
 * temporal smoothing: theta_n <- theta_n + theta_alpha (theta_raw - theta_n), an exponential
   average; theta_alpha = 1 (the default) is none, as the paper. The vibration it corrects is a
   few hertz, so a strong average lags it (tests/test_vanishing.py reports both).
+* between VPs (ours, ``pitch_filter = "registration"``, the ``bsd_registration`` variant; the
+  paper's "hold" is the default). The paper does not say what theta_n is on a frame without a VP.
+  Holding the last one is fine on a front camera (a VP on 99-100 % of frames), but the rear
+  fisheye loses both ego boundaries in the dash gaps together, ~4 frames in every ~14, and the
+  held pitch is then 7-9 mrad off while the bumps move it. The filter steps theta_n every frame
+  by the pitch change the band above the horizon shows (``horizon_shift.py``: ~0.1 px, 0.2-0.4
+  mrad, a frame) and corrects it by each VP in a scalar Kalman filter (variance += step_noise^2
+  per step, VP variance vp_noise^2). ``reacquire_frames`` VPs in a row beyond ``reacquire_sigma``
+  of the filter's spread restart it at the VP. Chosen on seeds 1-2 (step_noise 0.1 mrad and
+  vp_noise 1.5 mrad; only their ratio matters, 1/4 to 1/30 tried): pitch RMS after the first 15
+  frames on the rear drives 5.1 / 4.3 -> 1.4 / 0.9 mrad, on the front 1.5 / 1.0 -> 1.2 / 0.7
+  mrad. Reported on seed 0 (the bundled drives): rear 4.1 -> 1.8 mrad, front 1.55 -> 1.69 mrad;
+  seeds 3-4 of the front drive 1.40 / 1.36 -> 0.91 / 1.40. Its cost is the lane acquisition:
+  over a whole front drive that starts with wrong lanes (seed 0: the VP 13-30 mrad off for the
+  first 18 frames, a car's edges in the left boundary), the running mean after the restart stays
+  off longer than the held VP does (0.37 against 0.32 deg RMS over the drive, the static pitch
+  0.33 deg), which is why it is a variant of its own and ``bsd_proposed`` keeps the paper's hold.
 * ``pitch_fix`` False (a baseline variant) still measures the VP but gives theta_o as ``pitch_rad``.
 * theta_n is the pitch that explains the VP's row. A camera whose image also shifts (the ``shaky``
   drives move the principal point) gets that shift folded into theta_n: its pitch error is then no
@@ -57,6 +74,7 @@ from dataclasses import dataclass, field
 
 import numpy as np
 
+from stages.blindspot.horizon_shift import HorizonShiftParams, HorizonStep
 from stages.blindspot.lane_fit import LaneFits, RowBasis, vander
 from stages.blindspot.lane_markings import ground_hits
 from stages.blindspot.lens import distort_points_px
@@ -75,6 +93,26 @@ class VanishingParams:
     min_angle_deg: float = 4.0  # tangents closer in angle than this give no VP
     min_span: float = 0.1  # the two boundaries' measured rows must overlap by this much (in t)
     theta_alpha: float = 1.0  # weight of the new pitch in the exponential average (1 = none)
+    # "hold" (the paper): theta_n is the VP's pitch, held on frames without a VP. "registration"
+    # (ours): a Kalman filter steps theta_n by the band above the horizon's motion
+    # (horizon_shift.py) and corrects it by the VP; see the module docstring.
+    pitch_filter: str = "hold"
+    step_noise_rad: float = 0.0001  # "registration": error of one frame's pitch step, rad
+    vp_noise_rad: float = 0.0015  # "registration": error of one frame's VP pitch, rad
+    lost_step_rad: float = 0.005  # "registration": spread added on a frame with no step, rad
+    # "registration": this many VPs in a row beyond reacquire_sigma of the filter's spread restart
+    # it at the VP (the first VPs of a drive, taken while the lane fits settle, can be 30 mrad off).
+    reacquire_sigma: float = 3.0
+    reacquire_frames: int = 3
+    # "registration": the band whose motion gives the step (horizon_shift.HorizonShiftParams).
+    band_above: float = 0.17
+    band_below: float = 0.014
+    band_width: float = 0.6
+    min_response: float = 0.05
+    blocks: int = 4
+    block_agreement: float = 0.0007
+    refinements: int = 1
+    min_texture: float = 2.0
 
     def __post_init__(self) -> None:
         if self.S_d_max < 0:
@@ -87,6 +125,26 @@ class VanishingParams:
             raise ValueError(f"min_span must be in (0, 1), got {self.min_span}")
         if not 0 < self.theta_alpha <= 1:
             raise ValueError(f"theta_alpha must be in (0, 1], got {self.theta_alpha}")
+        if self.pitch_filter not in ("hold", "registration"):
+            raise ValueError(f"pitch_filter must be 'hold' or 'registration', got {self.pitch_filter!r}")
+        if min(self.step_noise_rad, self.vp_noise_rad, self.lost_step_rad) <= 0:
+            raise ValueError("step_noise_rad, vp_noise_rad and lost_step_rad must be positive")
+        if self.reacquire_sigma <= 0 or self.reacquire_frames < 1:
+            raise ValueError("reacquire_sigma must be positive and reacquire_frames >= 1")
+        self.horizon_band  # noqa: B018 - checks the band's fields
+
+    @property
+    def horizon_band(self) -> HorizonShiftParams:
+        return HorizonShiftParams(
+            self.band_above,
+            self.band_below,
+            self.band_width,
+            self.min_response,
+            self.blocks,
+            self.block_agreement,
+            self.refinements,
+            self.min_texture,
+        )
 
 
 @dataclass(frozen=True)
@@ -102,6 +160,7 @@ class VanishingPoint:
     pitch_rad: float  # the pitch to use downstream: theta_n with pitch_fix, else theta_o
     valid: bool  # measured this frame
     tangents: Mapping[str, np.ndarray] = field(default_factory=dict)  # role -> (M, 2) input px, to the VP
+    horizon_step: HorizonStep | None = None  # "registration": the band's motion since the last frame
 
 
 def ground_distance(
@@ -134,6 +193,9 @@ class VanishingEstimator:
         self.theta_o = camera.pitch_rad
         self.O_y = camera.horizon_row()
         self._theta = self.theta_o
+        # "registration": the variance of theta_n; it starts as wide as the S_d limit allows.
+        self._variance = (params.S_d_max / camera.fy) ** 2
+        self._outliers = 0  # VPs in a row beyond reacquire_sigma
         c, s = np.cos(camera.pitch_rad), np.sin(camera.pitch_rad)
         d = params.near_distance_m
         h = camera.mounting_height_m
@@ -142,6 +204,35 @@ class VanishingEstimator:
 
     def reset(self) -> None:
         self._theta = self.theta_o
+        self._variance = (self.params.S_d_max / self.camera.fy) ** 2
+        self._outliers = 0
+
+    def _step(self, pitch_step_rad: float | None) -> None:
+        """pitch_filter = "registration": carry theta_n to this frame by the measured step."""
+        p = self.params
+        if p.pitch_filter != "registration":
+            return
+        if pitch_step_rad is None:
+            self._variance += p.lost_step_rad**2
+            return
+        self._theta += pitch_step_rad
+        self._variance += p.step_noise_rad**2
+
+    def _measure(self, theta_raw: float) -> None:
+        """Fold this frame's VP pitch into theta_n."""
+        p = self.params
+        if p.pitch_filter == "hold":
+            self._theta += p.theta_alpha * (theta_raw - self._theta)
+            return
+        innovation = theta_raw - self._theta
+        spread = self._variance + p.vp_noise_rad**2
+        self._outliers = self._outliers + 1 if innovation**2 > p.reacquire_sigma**2 * spread else 0
+        if self._outliers >= p.reacquire_frames:
+            self._variance = (p.S_d_max / self.camera.fy) ** 2
+            self._outliers = 0
+        gain = self._variance / (self._variance + p.vp_noise_rad**2)
+        self._theta += gain * innovation
+        self._variance *= 1.0 - gain
 
     def _tangent_operator(self, basis: RowBasis, t_lo: float, t_hi: float) -> np.ndarray:
         """(2, 4) matrix taking a boundary's coefficients to its tangent (m, q), x = m y + q, over t_lo..t_hi.
@@ -175,9 +266,12 @@ class VanishingEstimator:
         y = y_from + (y_to - y_from) * _RAMP
         return distort_points_px(self.camera, np.column_stack([line[0] * y + line[1], y]))
 
-    def update(self, fits: LaneFits) -> VanishingPoint:
-        """The VP of this frame's ego-lane fits and the pitch theta_n."""
+    def update(self, fits: LaneFits, pitch_step_rad: float | None = None) -> VanishingPoint:
+        """The VP of this frame's ego-lane fits and the pitch theta_n. ``pitch_step_rad``: the pitch
+        change since the last frame from the image (``horizon_shift.py``), used by
+        pitch_filter = "registration" (None: not measured)."""
         p = self.params
+        self._step(pitch_step_rad)
         basis = RowBasis(fits.row_origin, fits.row_scale)
         left, right = fits.boundaries.get("ego_left"), fits.boundaries.get("ego_right")
         invalid = VanishingPoint(
@@ -198,8 +292,7 @@ class VanishingEstimator:
         v_x = m1 * v_y + q1
         s_raw = self.O_y - v_y
         s_d = float(np.clip(s_raw, -p.S_d_max, p.S_d_max))
-        theta_raw = pitch_from_vp_row(self.camera, s_d, self.theta_o)
-        self._theta += p.theta_alpha * (theta_raw - self._theta)
+        self._measure(pitch_from_vp_row(self.camera, s_d, self.theta_o))
         bottom = basis.y(span[1])
         tangents = {
             "ego_left": self._segment((m1, q1), bottom, v_y),

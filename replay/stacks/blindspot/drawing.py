@@ -42,6 +42,7 @@ WINDOW_COLOUR = (120, 120, 255)
 DETECTION_COLOUR = (255, 140, 0)
 ROI_COLOUR = (255, 0, 200)
 VP_COLOUR = (255, 255, 255)
+BAND_COLOUR = (160, 220, 255)
 EDGE_WIDTH = 480  # the edge-strength image is logged at most this wide
 
 
@@ -54,6 +55,7 @@ def log_series_styles(rec: rr.RecordingStream, variant: str, stages: list[str]) 
         series_style(rec, f"{prefix}/vanishing/pitch_deg", f"{variant} pitch used (deg)", widths=2.0)
         series_style(rec, f"{prefix}/vanishing/theta_n_deg", f"{variant} theta_n (deg)")
         series_style(rec, f"{prefix}/vanishing/S_d", f"{variant} S_d (px)")
+        series_style(rec, f"{prefix}/vanishing/horizon_shift_px", f"{variant} band shift (px/frame)")
     if "detector" in stages:
         series_style(rec, f"{prefix}/detector/count", f"{variant} detections")
     if "tracking" in stages:
@@ -133,6 +135,21 @@ def _(result: VanishingPoint, rec: rr.RecordingStream, prefix: str) -> None:
         rec.log(f"{prefix}/tangents", rr.Clear(recursive=False))
     log_scalar(rec, f"{prefix}/pitch_deg", math.degrees(result.pitch_rad))
     log_scalar(rec, f"{prefix}/theta_n_deg", math.degrees(result.theta_n))
+    step = result.horizon_step
+    if step is not None:  # pitch_filter = "registration": the band whose motion steps theta_n
+        x0, y0, x1, y1 = step.band
+        rec.log(
+            f"{prefix}/horizon_band",
+            rr.Boxes2D(
+                array=[[x0, y0, x1 - x0, y1 - y0]],
+                array_format=rr.Box2DFormat.XYWH,
+                colors=BAND_COLOUR,
+                labels=[f"{step.blocks_used} blocks"],
+                show_labels=False,
+            ),
+        )
+        if step.shift_px is not None:
+            log_scalar(rec, f"{prefix}/horizon_shift_px", step.shift_px)
 
 
 @log_result.register

@@ -21,6 +21,7 @@ LANE_OVERLAYS = [
     "lanes/lines",
     "vanishing/tangents",
     "vanishing/point",
+    "vanishing/horizon_band",
 ]
 # The search itself (windows, edge pairs, inner edges) and the near-field tangents are hidden by
 # default: a hundred points and outlines over the fitted boundaries and the vanishing point, which
@@ -30,6 +31,7 @@ HIDDEN_LANE_OVERLAYS = [
     "lanes/edge_pairs",
     "lanes/inner_points",
     "vanishing/tangents",
+    "vanishing/horizon_band",
 ]
 TARGET_OVERLAYS = ["lanes/lines", "detector/roi", "detector/boxes", "collision/boxes"]
 # The raw detections sit under the judged tracks (which carry the labels): hidden by default.

@@ -24,6 +24,7 @@ from replay.stacks.base import FrameContext, StageDef, StageRunner
 from replay.stacks.blindspot.truth import true_level
 from stages.blindspot.box_tracking import BoxTracker, BoxTrackerParams, BoxTrackingResult
 from stages.blindspot.detector import Detections, DetectorParams
+from stages.blindspot.horizon_shift import HorizonShift
 from stages.blindspot.lane_roi import LaneRoiParams, lane_roi
 from stages.blindspot.lane_tracking import LaneParams, LaneResult, LaneTracker
 from stages.blindspot.vanishing import VanishingEstimator, VanishingParams, VanishingPoint, ground_distance
@@ -126,12 +127,17 @@ class DetectorStageParams(DetectorParams):
 
 
 def _vanishing(params: VanishingParams, earlier: dict[str, Any]) -> StageRunner:
-    state: dict[str, VanishingEstimator] = {}
+    state: dict[str, Any] = {}
+    registration = params.pitch_filter == "registration"
 
     def run(ctx: FrameContext) -> VanishingPoint:
         if "estimator" not in state:
             state["estimator"] = VanishingEstimator(params, _camera(ctx))
-        return state["estimator"].update(ctx.results["lanes"].fits)
+            state["horizon"] = HorizonShift(_camera(ctx), params.horizon_band) if registration else None
+        step = state["horizon"].update(ctx.frame.image) if registration else None
+        estimator: VanishingEstimator = state["estimator"]
+        vanishing = estimator.update(ctx.results["lanes"].fits, step.pitch_step_rad if step else None)
+        return replace(vanishing, horizon_step=step) if step else vanishing
 
     return run
 
