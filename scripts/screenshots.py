@@ -23,6 +23,7 @@ from collections.abc import Callable
 from dataclasses import dataclass
 from functools import partial
 from pathlib import Path
+from typing import Any
 
 import cv2
 import numpy as np
@@ -67,6 +68,7 @@ class Shot:
     drive: str
     variants: tuple[str, ...]
     frame: Callable[[Path], int]
+    tab: str | None = None  # the view (by name) to bring to the front of its tab group
 
 
 SHOTS = [
@@ -80,6 +82,14 @@ SHOTS = [
         for n in BEFORE_COLLISION
     ],
     Shot("seed001_bsd_highway_ab", "synth_bsd_highway.mcap", ("bsd_baseline", "bsd_proposed"), closing_frame),
+    # The held VP pitch against the horizon-band registration: the pitch plots against the truth.
+    Shot(
+        "seed001_bsd_highway_registration",
+        "synth_bsd_highway.mcap",
+        ("bsd_proposed", "bsd_registration"),
+        closing_frame,
+        tab="Pitch theta_n vs true pitch (deg)",
+    ),
     # Seed 002 on the real Udacity clip: two cars ahead, no truth (frame 30 of 38).
     Shot(
         "seed002_udacity_vehdet_ab",
@@ -117,6 +127,23 @@ def save_small(png: bytes, stem: Path) -> Path:
     return path
 
 
+def bring_to_front(viewer: Any, name: str) -> None:
+    """Make the view called ``name`` the active tab of the tab group holding it."""
+    blueprint = viewer.get_blueprint(of="recording").blueprint
+    views = [
+        path.lstrip("/")
+        for path, archetypes in blueprint.items()
+        if archetypes.get("ViewBlueprint", {}).get("display_name") == name
+    ]
+    if not views:
+        raise SystemExit(f"no view named {name!r} in the blueprint")
+    for archetypes in blueprint.values():
+        container = archetypes.get("ContainerBlueprint", {})
+        if container.get("container_kind") == "Tabs" and views[0] in map(str, container.get("contents", [])):
+            container["active_tab"] = views[0]
+    viewer.set_blueprint(blueprint, of="recording")
+
+
 def shoot(shot: Shot, output: Path, workdir: Path, settle: float) -> bool:
     """Replay, open in a fresh headless viewer, seek, screenshot. True when every view is healthy."""
     from rerun.experimental import ViewerClient
@@ -140,6 +167,8 @@ def shoot(shot: Shot, output: Path, workdir: Path, settle: float) -> bool:
                 break
             time.sleep(0.25)
         viewer.set_time("frame", sequence=frame, play_state="paused")
+        if shot.tab:
+            bring_to_front(viewer, shot.tab)
         time.sleep(settle)  # the images decode and the views fill in over a few painted frames
         path = save_small(viewer.take_screenshot(), output / shot.name)
         # A view in a tab behind another is never drawn and cannot report: lay the tabs out as
