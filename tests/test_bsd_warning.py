@@ -205,6 +205,34 @@ def test_a_vehicle_drawing_alongside_stays_warned() -> None:
     assert result.objects[0].distance_m == pytest.approx(8.0, abs=0.5)
 
 
+def test_a_vehicle_alongside_keeps_its_lane_when_its_box_is_cut() -> None:
+    """The same overtaking car with the tracked lanes giving the zones. Through a rear fisheye the
+    ego boundaries run outside the image near its bottom, so the cut box's bottom centre reads as
+    inside the ego lane there. The car keeps the zone it had while seen whole (its left, the
+    image's right), and the warning stays at 3 to the end; before, it read "ego" and dropped to 0
+    (on seed 1's rear drive fed the true boxes and pitch, W_C 90.8 % of frames -> 100 %)."""
+
+    def lanes(row: float) -> dict[str, float]:
+        if row > 250:  # the near rows: the ego boundaries are outside the 640 px image
+            return {"ego_left": -40.0, "ego_right": 680.0}
+        return {"adjacent_left": 20.0, "ego_left": 250.0, "ego_right": 390.0, "adjacent_right": 620.0}
+
+    risk = RiskEstimator(WarningParams(), facing="rear", image_width=640)
+    zones, levels = [], []
+    for i in range(90):
+        t = i / 30
+        truth = 12.0 - 7.0 * t
+        cut = truth < 1.5
+        box = (440.0, 100.0, 640.0, 300.0) if cut else (430.0, 100.0, 520.0, 200.0)
+        measured = max(truth, 1.0) if not cut else 1.0
+        result = risk.update([_Track(1, box)], lambda px, d=measured: (d, -3.5), lanes, 0.0, round(t * 1e9))
+        zones.append(result.objects[0].zone)
+        levels.append((result.level, result.objects[0].distance_m))
+    assert set(zones) == {"left"}
+    assert all(level == 3 for level, d in levels if d is not None and d < 5.0)
+    assert sum(d is not None and d < 0 for _, d in levels) > 20  # alongside and past the camera
+
+
 def test_a_young_range_filter_gives_no_ttc() -> None:
     """A car 25 m ahead at the same speed, its ranges jittering by +-1 m (1 px of box bottom there
     on a 640 px front camera). Without ``min_track_s`` the young filter's rate is that jitter: a

@@ -8,7 +8,7 @@ renderer's defaults (see the stages' docstrings); the bundled drives (seed 0) on
 from __future__ import annotations
 
 import json
-from dataclasses import dataclass
+from dataclasses import dataclass, replace
 from pathlib import Path
 
 import numpy as np
@@ -24,6 +24,7 @@ from replay.stacks.blindspot.evaluate import (
     relative_ttc_errors,
 )
 from replay.stacks.blindspot.truth import true_level
+from replay.stacks.blindspot.wiring import boundaries_at
 from replay.variants import load_variant
 from stages.blindspot.lane_accuracy import sample_polyline_at_rows, tusimple_accuracy
 from stages.blindspot.vanishing import ground_distance
@@ -181,16 +182,20 @@ def test_warning_formulas_meet_the_bounds_on_exact_inputs(drive: str) -> None:
     levels), fed each visible vehicle's true box and the true pitch: the issue's three bounds hold
     (distance within 5 % up to 30 m and t_C within 10 % under 4 s on >= 90 %, W_C on >= 95 % of
     frames). So what keeps the stack from them end to end is its inputs, the detector's boxes and
-    the estimated pitch (``bench/bench_ranging.py`` splits the two). Zones here are the fixed
-    lateral bands, right on these straight drives (on a curve or a lane change the lanes decide)."""
+    the estimated pitch (``bench/bench_ranging.py`` splits the two). Zones come from the stack's
+    own tracked lanes, as end to end: a car alongside whose box runs out of the image keeps its
+    lane (before, the rear drive's W_C was 95.4 % here, a car alongside read as in the ego lane)."""
     recording = open_recording(RECORDINGS / drive)
     camera = recording.camera
     assert camera is not None
-    params = WarningParams(**dict(dict(load_variant("bsd_proposed").stages)["collision"]))
+    variant = load_variant("bsd_proposed")
+    params = WarningParams(**dict(dict(variant.stages)["collision"]))
     principal = None if camera.distortion_model == "none" else (camera.cx, camera.cy)
     risk = RiskEstimator(params, camera.facing, principal, camera.width)
+    lanes = Pipeline(replace(variant, stages=tuple(s for s in variant.stages if s[0] == "lanes")), camera)
     found, agree = [], []
     for frame in recording.frames():
+        boundaries = boundaries_at(lanes.process(frame)["lanes"])
         truth = frame.ground_truth
         assert truth is not None and truth.pitch_rad is not None
 
@@ -199,7 +204,7 @@ def test_warning_formulas_meet_the_bounds_on_exact_inputs(drive: str) -> None:
             return (distance, lateral) if np.isfinite(distance) else None
 
         tracks = [_TrueTrack(o.track_id, o.box_xyxy) for o in truth.objects if o.visible]
-        result = risk.update(tracks, project, None, truth.pitch_rad, frame.timestamp_ns)
+        result = risk.update(tracks, project, boundaries, truth.pitch_rad, frame.timestamp_ns)
         found += match_objects(result, truth)
         agree.append(result.level == true_level(truth, params, camera.facing))
     distance, ttc = relative_distance_errors(found), relative_ttc_errors(found)

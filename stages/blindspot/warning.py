@@ -7,7 +7,9 @@ Per tracked object:
   behind the ego vehicle. Through a lens that bends rows (fisheye, barrel) the bottom centre is
   not on the vehicle's near face: ``contact_pixel`` takes the face's outer corner there. A box seen
   whole that then runs out of the image's side measures no range (its face is passing the camera):
-  the range coasts on the track's filter, through 0 for a vehicle drawing alongside.
+  the range coasts on the track's filter, through 0 for a vehicle drawing alongside, and it keeps
+  the zone it was seen whole in (a fisheye's ego boundaries run outside the image near its
+  bottom, where the cut box's bottom would read as the ego lane).
 - relative speed ``v_rel = (d_n - d_{n-1}) * f`` (formula 11, f the frame rate). The raw difference
   of two noisy ranges is useless at 30 fps (1 px of box jitter at 20 m is ~0.5 m, i.e. 15 m/s), so,
   as the paper smooths it by the track's filter, each track carries a constant-velocity Kalman
@@ -254,6 +256,7 @@ class RiskEstimator:
         self.principal_point = principal_point  # the lens's centre, px (contact_pixel); None: a pinhole
         self.image_width = image_width  # boxes at its left or right border are cut (None: never)
         self._lateral: dict[int, float] = {}  # per track seen whole: its last lateral offset then
+        self._zone: dict[int, tuple[str | None, str]] = {}  # per track seen whole: its last zone, source
         self.zones = params.zones_for(facing)
         self._filters: dict[int, _RangeFilter] = {}
         self._last_ns: int | None = None
@@ -288,6 +291,9 @@ class RiskEstimator:
                 # face's foot (a vehicle drawing alongside, its face passing the camera). The range
                 # coasts on the filter, below 0 once the face is level with the camera (the blind
                 # spot itself). A vehicle only ever seen cut (coming into view) is measured as it is.
+                # Its zone is the one it had seen whole: the cut box's bottom is at the image's
+                # border, where a fisheye's ego boundaries can run outside the image (the car
+                # alongside in the next lane read as "ego", and its warning dropped to 0).
                 distance, v_rel = previous.coast(dt)
                 settled = previous.age_s >= self.params.min_track_s
                 objects.append(
@@ -301,6 +307,7 @@ class RiskEstimator:
                         None,
                         v_rel,
                         settled,
+                        self._zone.get(track_id),
                     )
                 )
                 continue
@@ -323,16 +330,31 @@ class RiskEstimator:
                 v_raw = (distance - previous.last_distance) / dt  # formula 11, f = 1 / dt
                 distance, v_rel = previous.update(distance, dt)
             settled = previous.age_s >= self.params.min_track_s
-            objects.append(
-                self._risk(track, box, bottom, boundaries, distance, lateral, v_raw, v_rel, settled)
-            )
+            risk = self._risk(track, box, bottom, boundaries, distance, lateral, v_raw, v_rel, settled)
+            if not cut:
+                self._zone[track_id] = (risk.zone, risk.zone_source)
+            objects.append(risk)
         for gone in set(self._filters) - alive:
             del self._filters[gone]
         for gone in set(self._lateral) - alive:
             del self._lateral[gone]
+        for gone in set(self._zone) - alive:
+            del self._zone[gone]
         level = max((o.level for o in objects), default=0)
         warning_ids = tuple(o.track_id for o in objects if o.level == level and level > 0)
         return CollisionRisk(tuple(objects), level, self.zones, pitch_rad, warning_ids)
+
+    def _zone_of(
+        self, bottom: tuple[float, float], boundaries: BoundaryLookup | None, lateral: float
+    ) -> tuple[str | None, str]:
+        """The zone of a box's bottom centre and its source: the tracked lanes at its row, else
+        fixed lateral bands."""
+        if boundaries is not None:
+            at_row = boundaries(bottom[1])
+            zone = zone_from_boundaries(bottom[0], at_row, self.facing)
+            if zone is not None or _has_ego(at_row):
+                return zone, "lanes"
+        return zone_from_lateral(lateral, self.params.lane_width_m, self.facing), "fixed"
 
     def _cut(self, box: tuple[float, float, float, float]) -> bool:
         """The box touches the image's left or right border (within a pixel)."""
@@ -349,17 +371,14 @@ class RiskEstimator:
         v_raw: float | None,
         v_rel: float | None,
         settled: bool,
+        kept_zone: tuple[str | None, str] | None = None,
     ) -> ObjectRisk:
-        """Formulas 12-13 for one object with its range and rate: t_C, zone and level."""
+        """Formulas 12-13 for one object with its range and rate: t_C, zone and level
+        (``kept_zone``: the zone and its source to use instead of finding it)."""
         closing = -v_rel if v_rel is not None else 0.0
         approaching = settled and closing > self.params.min_closing_mps
         ttc = distance / closing if approaching else None  # formula 12
-        zone, source = None, "fixed"
-        if boundaries is not None:
-            zone = zone_from_boundaries(bottom[0], boundaries(bottom[1]), self.facing)
-            source = "lanes" if zone is not None or _has_ego(boundaries(bottom[1])) else "fixed"
-        if source == "fixed":
-            zone = zone_from_lateral(lateral, self.params.lane_width_m, self.facing)
+        zone, source = kept_zone if kept_zone is not None else self._zone_of(bottom, boundaries, lateral)
         level = 0
         if zone in self.zones and ttc is not None:
             level = warning_level(distance, ttc, self.params)
