@@ -12,6 +12,7 @@ from replay.stacks.blindspot.truth import true_level
 from replay.synth.scenarios import rear_fisheye_camera
 from stages.blindspot.vanishing import ground_distance
 from stages.blindspot.warning import (
+    CollisionRisk,
     RiskEstimator,
     WarningParams,
     contact_pixel,
@@ -176,6 +177,33 @@ def test_contact_pixel_ranges_a_fisheye_box_at_its_near_face(pitch: float, heigh
                     assert (distance - centre) / distance > 0.01  # what the centre would have said
 
 
+def _overtake(
+    risk: RiskEstimator,
+    whole: tuple[float, float, float, float],
+    cut_box: tuple[float, float, float, float],
+    lateral: float,
+    lanes: object,
+) -> list[tuple[float, bool, CollisionRisk]]:
+    """A car closing at 7 m/s from 12 m behind a rear camera for 3 s: its box is ``whole`` until it
+    is 1.5 m away, then ``cut_box`` (run out of the image's side), where the measured range sticks
+    at 1 m. Per frame: the true range, whether the box was cut, and the frame's result."""
+    steps = []
+    for i in range(90):
+        t = i / 30
+        truth = 12.0 - 7.0 * t
+        cut = truth < 1.5
+        measured = 1.0 if cut else max(truth, 1.0)  # the cut box's bottom: a stuck range
+        result = risk.update(
+            [_Track(1, cut_box if cut else whole)],
+            lambda px, d=measured: (d, lateral),
+            lanes,  # type: ignore[arg-type]
+            0.0,
+            round(t * 1e9),
+        )
+        steps.append((truth, cut, result))
+    return steps
+
+
 def test_a_vehicle_drawing_alongside_stays_warned() -> None:
     """A car overtaking in the next lane behind a rear camera at 7 m/s: once its box runs out of
     the image's side, its bottom row no longer shows its near face (the range measured there sticks
@@ -183,16 +211,10 @@ def test_a_vehicle_drawing_alongside_stays_warned() -> None:
     while the car is alongside; a car only ever seen cut (coming into view) is measured as it is."""
     params = WarningParams()
     risk = RiskEstimator(params, facing="rear", image_width=640)
-    levels, ranges = [], []
-    for i in range(90):
-        t = i / 30
-        truth = 12.0 - 7.0 * t
-        cut = truth < 1.5
-        box = (0.0, 100.0, 200.0, 300.0) if cut else (150.0, 100.0, 300.0, 200.0)
-        measured = max(truth, 1.0) if not cut else 1.0  # the cut box's bottom: a stuck range
-        result = risk.update([_Track(1, box)], lambda px, d=measured: (d, 3.5), None, 0.0, round(t * 1e9))
-        levels.append(result.level)
-        ranges.append(result.objects[0].distance_m)
+    steps = _overtake(risk, (150.0, 100.0, 300.0, 200.0), (0.0, 100.0, 200.0, 300.0), 3.5, None)
+    levels = [result.level for _, _, result in steps]
+    ranges = [result.objects[0].distance_m for _, _, result in steps]
+    for truth, cut, result in steps:
         if cut:
             assert result.objects[0].distance_m == pytest.approx(truth, abs=0.6)
     assert all(level == 3 for level, d in zip(levels, ranges, strict=True) if d < 5.0)
@@ -218,16 +240,9 @@ def test_a_vehicle_alongside_keeps_its_lane_when_its_box_is_cut() -> None:
         return {"adjacent_left": 20.0, "ego_left": 250.0, "ego_right": 390.0, "adjacent_right": 620.0}
 
     risk = RiskEstimator(WarningParams(), facing="rear", image_width=640)
-    zones, levels = [], []
-    for i in range(90):
-        t = i / 30
-        truth = 12.0 - 7.0 * t
-        cut = truth < 1.5
-        box = (440.0, 100.0, 640.0, 300.0) if cut else (430.0, 100.0, 520.0, 200.0)
-        measured = max(truth, 1.0) if not cut else 1.0
-        result = risk.update([_Track(1, box)], lambda px, d=measured: (d, -3.5), lanes, 0.0, round(t * 1e9))
-        zones.append(result.objects[0].zone)
-        levels.append((result.level, result.objects[0].distance_m))
+    steps = _overtake(risk, (430.0, 100.0, 520.0, 200.0), (440.0, 100.0, 640.0, 300.0), -3.5, lanes)
+    zones = [result.objects[0].zone for _, _, result in steps]
+    levels = [(result.level, result.objects[0].distance_m) for _, _, result in steps]
     assert set(zones) == {"left"}
     assert all(level == 3 for level, d in levels if d is not None and d < 5.0)
     assert sum(d is not None and d < 0 for _, d in levels) > 20  # alongside and past the camera
