@@ -7,7 +7,10 @@ and the held pitch is then 7-9 mrad off while the bumps move it; on the frames i
 noise is 1.5-2.5 mrad. Distant content above the horizon (hills, trees, buildings, sky edges)
 moves in the image by the pitch change alone, so its vertical shift between consecutive frames
 measures the pitch *step* far more finely: phase correlation of that band gives it within
-~0.1 px (0.2-0.4 mrad) on the synthetic drives (seed 1, where the band was chosen). Summed steps
+0.05-0.09 px (std; 0.1-0.4 mrad) on the synthetic drives (seeds 1-2, where the band and the
+blocks were chosen). Real clips will differ: a band of bare sky has nothing to correlate (no
+step, the filter then leans on the VPs), and a roadside close by moves with the vehicle's
+speed (the blocks that disagree are left out, not a whole band of them). Summed steps
 drift, so ``vanishing.py`` fuses them with the vanishing point's absolute pitch in a Kalman
 filter (``pitch_filter = "registration"``).
 

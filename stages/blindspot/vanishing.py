@@ -43,18 +43,19 @@ Conventions and choices:
   Holding the last one is fine on a front camera (a VP on 99-100 % of frames), but the rear
   fisheye loses both ego boundaries in the dash gaps together, ~4 frames in every ~14, and the
   held pitch is then 7-9 mrad off while the bumps move it. The filter steps theta_n every frame
-  by the pitch change the band above the horizon shows (``horizon_shift.py``: ~0.1 px, 0.2-0.4
-  mrad, a frame) and corrects it by each VP in a scalar Kalman filter (variance += step_noise^2
+  by the pitch change the band above the horizon shows (``horizon_shift.py``: 0.05-0.09 px,
+  0.1-0.4 mrad, a frame) and corrects it by each VP in a scalar Kalman filter (variance += step_noise^2
   per step, VP variance vp_noise^2). ``reacquire_frames`` VPs in a row beyond ``reacquire_sigma``
   of the filter's spread restart it at the VP. Chosen on seeds 1-2 (step_noise 0.1 mrad and
   vp_noise 1.5 mrad; only their ratio matters, 1/4 to 1/30 tried): pitch RMS after the first 15
-  frames on the rear drives 5.1 / 4.3 -> 1.4 / 0.9 mrad, on the front 1.5 / 1.0 -> 1.2 / 0.7
-  mrad. Reported on seed 0 (the bundled drives): rear 4.1 -> 1.8 mrad, front 1.55 -> 1.69 mrad;
-  seeds 3-4 of the front drive 1.40 / 1.36 -> 0.91 / 1.40. Its cost is the lane acquisition:
-  over a whole front drive that starts with wrong lanes (seed 0: the VP 13-30 mrad off for the
-  first 18 frames, a car's edges in the left boundary), the running mean after the restart stays
-  off longer than the held VP does (0.37 against 0.32 deg RMS over the drive, the static pitch
-  0.33 deg), which is why it is a variant of its own and ``bsd_proposed`` keeps the paper's hold.
+  frames on the rear drives 5.1 / 4.3 -> 0.9 / 0.6 mrad, on the front 1.5 / 1.0 -> 0.7 / 0.4
+  mrad. Reported on seed 0 (the bundled drives): rear 4.1 -> 1.1 mrad, front 1.55 -> 2.05 mrad
+  (from frame 30 on 1.47 -> 1.44); seeds 3-4 of the front drive 1.40 / 1.36 -> 0.65 / 0.73.
+  Its cost is the lane acquisition: over a whole front drive that starts with wrong lanes (seed
+  0: the VP 13-30 mrad off for the first 18 frames, a car's edges in the left boundary), the
+  running mean after the restart stays off longer than the held VP does (0.37 against 0.32 deg
+  RMS over the drive, the static pitch 0.33 deg), which is why it is a variant of its own and
+  ``bsd_proposed`` keeps the paper's hold.
 * ``pitch_fix`` False (a baseline variant) still measures the VP but gives theta_o as ``pitch_rad``.
 * theta_n is the pitch that explains the VP's row. A camera whose image also shifts (the ``shaky``
   drives move the principal point) gets that shift folded into theta_n: its pitch error is then no
