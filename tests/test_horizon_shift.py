@@ -148,7 +148,7 @@ def test_registration_follows_the_rear_bumps_between_vanishing_points() -> None:
 
 @pytest.mark.parametrize(
     ("fps", "size", "n_frames"),
-    [(60.0, (640, 360), 120), (30.0, (1280, 720), 45)],
+    [(60.0, (640, 360), 90), (30.0, (1280, 720), 45)],
     ids=["60fps", "1280x720"],
 )
 def test_registration_at_other_frame_rates_and_sizes(
@@ -156,8 +156,8 @@ def test_registration_at_other_frame_rates_and_sizes(
 ) -> None:
     """Rear fisheye drive, seed 3, at 60 fps and at 1280x720 (chosen at 30 fps, 640x360): the band
     is in fractions of the image and the noises in radians, so registration still beats hold.
-    Measured: pitch RMS hold 5.66 / 6.48, registration 2.28 / 2.42, static 11.9 / 11.5 mrad;
-    distance std hold 4.21 / 3.85, registration 1.08 / 0.52, static 12.3 / 14.3 m."""
+    Measured (1.5 s of drive each): pitch RMS hold 6.24 / 6.48, registration 2.41 / 2.42, static
+    11.5 / 11.5 mrad; distance std hold 3.76 / 3.85, registration 0.87 / 0.52, static 14.1 / 14.3 m."""
     scenario = make_scenario("bsd_highway", seed=3, n_frames=n_frames, fps=fps)
     scenario = replace(scenario, camera=scenario.camera.with_size(*size))
     frames = list(synthesize(scenario))  # rendered once (~0.4 s a frame), scored three ways
