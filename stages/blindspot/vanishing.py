@@ -71,7 +71,7 @@ pitch; distance error std to vehicles up to 30 m 0.40-0.46 m against 2.7-3.4 m
 from __future__ import annotations
 
 from collections.abc import Mapping
-from dataclasses import dataclass, field
+from dataclasses import dataclass, field, fields
 
 import numpy as np
 
@@ -81,6 +81,7 @@ from stages.blindspot.lane_markings import ground_hits
 from stages.blindspot.lens import distort_points_px
 from stages.camera import CameraModel
 
+_BAND = HorizonShiftParams()
 _RAMP = np.linspace(0.0, 1.0, 16)  # sample positions along a tangent (np.linspace per call is slow)
 
 
@@ -105,15 +106,16 @@ class VanishingParams:
     # it at the VP (the first VPs of a drive, taken while the lane fits settle, can be 30 mrad off).
     reacquire_sigma: float = 3.0
     reacquire_frames: int = 3
-    # "registration": the band whose motion gives the step (horizon_shift.HorizonShiftParams).
-    band_above: float = 0.17
-    band_below: float = 0.014
-    band_width: float = 0.6
-    min_response: float = 0.05
-    blocks: int = 4
-    block_agreement: float = 0.0007
-    refinements: int = 1
-    min_texture: float = 2.0
+    # "registration": the band whose motion gives the step; the fields and defaults of
+    # horizon_shift.HorizonShiftParams, flat here because a variant file's table is flat.
+    band_above: float = _BAND.band_above
+    band_below: float = _BAND.band_below
+    band_width: float = _BAND.band_width
+    min_response: float = _BAND.min_response
+    blocks: int = _BAND.blocks
+    block_agreement: float = _BAND.block_agreement
+    refinements: int = _BAND.refinements
+    min_texture: float = _BAND.min_texture
 
     def __post_init__(self) -> None:
         if self.S_d_max < 0:
@@ -136,16 +138,7 @@ class VanishingParams:
 
     @property
     def horizon_band(self) -> HorizonShiftParams:
-        return HorizonShiftParams(
-            self.band_above,
-            self.band_below,
-            self.band_width,
-            self.min_response,
-            self.blocks,
-            self.block_agreement,
-            self.refinements,
-            self.min_texture,
-        )
+        return HorizonShiftParams(**{f.name: getattr(self, f.name) for f in fields(HorizonShiftParams)})
 
 
 @dataclass(frozen=True)

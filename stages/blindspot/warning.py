@@ -255,8 +255,8 @@ class RiskEstimator:
         self.facing = facing
         self.principal_point = principal_point  # the lens's centre, px (contact_pixel); None: a pinhole
         self.image_width = image_width  # boxes at its left or right border are cut (None: never)
-        self._lateral: dict[int, float] = {}  # per track seen whole: its last lateral offset then
-        self._zone: dict[int, tuple[str | None, str]] = {}  # per track seen whole: its last zone, source
+        # Per track seen whole: its last lateral offset, zone and zone source then.
+        self._seen_whole: dict[int, tuple[float, tuple[str | None, str]]] = {}
         self.zones = params.zones_for(facing)
         self._filters: dict[int, _RangeFilter] = {}
         self._last_ns: int | None = None
@@ -286,7 +286,7 @@ class RiskEstimator:
             ground = project(contact_pixel(box, self.principal_point))
             previous = self._filters.get(track_id)
             cut = self._cut(box)
-            if previous is not None and cut and track_id in self._lateral:
+            if previous is not None and cut and track_id in self._seen_whole:
                 # A box seen whole now runs out of the image: its bottom is no longer the near
                 # face's foot (a vehicle drawing alongside, its face passing the camera). The range
                 # coasts on the filter, below 0 once the face is level with the camera (the blind
@@ -296,19 +296,9 @@ class RiskEstimator:
                 # alongside in the next lane read as "ego", and its warning dropped to 0).
                 distance, v_rel = previous.coast(dt)
                 settled = previous.age_s >= self.params.min_track_s
+                lateral, zone = self._seen_whole[track_id]
                 objects.append(
-                    self._risk(
-                        track,
-                        box,
-                        bottom,
-                        boundaries,
-                        distance,
-                        self._lateral[track_id],
-                        None,
-                        v_rel,
-                        settled,
-                        self._zone.get(track_id),
-                    )
+                    self._risk(track, box, bottom, boundaries, distance, lateral, None, v_rel, settled, zone)
                 )
                 continue
             if ground is None or not (0 < ground[0] <= self.params.max_range_m):
@@ -320,8 +310,6 @@ class RiskEstimator:
                 )
                 continue
             distance, lateral = ground
-            if not cut:
-                self._lateral[track_id] = lateral  # its last lateral offset seen whole
             if previous is None:
                 previous = self._filters[track_id] = _RangeFilter(distance, self.params)
                 v_raw = None
@@ -332,14 +320,12 @@ class RiskEstimator:
             settled = previous.age_s >= self.params.min_track_s
             risk = self._risk(track, box, bottom, boundaries, distance, lateral, v_raw, v_rel, settled)
             if not cut:
-                self._zone[track_id] = (risk.zone, risk.zone_source)
+                self._seen_whole[track_id] = (lateral, (risk.zone, risk.zone_source))
             objects.append(risk)
         for gone in set(self._filters) - alive:
             del self._filters[gone]
-        for gone in set(self._lateral) - alive:
-            del self._lateral[gone]
-        for gone in set(self._zone) - alive:
-            del self._zone[gone]
+        for gone in set(self._seen_whole) - alive:
+            del self._seen_whole[gone]
         level = max((o.level for o in objects), default=0)
         warning_ids = tuple(o.track_id for o in objects if o.level == level and level > 0)
         return CollisionRisk(tuple(objects), level, self.zones, pitch_rad, warning_ids)
