@@ -8,7 +8,7 @@ import numpy as np
 import pytest
 
 from replay.synth import make_scenario, synthesize
-from stages.looming.road import compensate_road, estimate_advance
+from stages.looming.road import RoadSpeedFilter, compensate_road, estimate_advance
 
 
 def grey_frames(name: str, seed: int, n_frames: int) -> tuple[list[np.ndarray], object]:
@@ -64,3 +64,46 @@ def test_the_road_cancels_and_the_lead_car_remains() -> None:
     assert compensated[off_car].mean() < 0.1 * plain[off_car].mean()
     under_car = compensated[y1 - 2 : y1 + 6, x0:x1]
     assert under_car.mean() > 0.2
+
+
+def test_the_speed_filter_ignores_failed_searches_follows_braking_and_recovers() -> None:
+    """The readings of the shaky drive in overcast light (15 m/s, with failed searches at -22 to
+    0 m/s on up to 7 frames in a row, 10 of 16 in half a second) move the speed no further than
+    the good readings among them (15.6 m/s);
+    a 1 g stop (10 m/s^2) is followed within the half window's lag, 0.25 s x 10 m/s^2 = 2.5 m/s;
+    and after a start on wrong readings the filter finds the true speed within a second."""
+    fps = 30.0
+    failed = [
+        -2.1,
+        0.0,
+        0.0,
+        -0.5,
+        0.0,
+        0.0,
+        -0.5,
+        15.6,
+        -22.4,
+        15.1,
+        15.1,
+        15.6,
+        -22.4,
+        -20.8,
+        -0.5,
+        15.6,
+        0.0,
+    ]
+    readings = [15.0] * 30 + failed + [15.0] * 30
+    speed_filter = RoadSpeedFilter(window_s=0.5)
+    filtered = [speed_filter.update(i / fps, v) for i, v in enumerate(readings)]
+    assert max(abs(v - 15.0) for v in filtered) <= 0.6 + 1e-9
+
+    braking = RoadSpeedFilter(window_s=0.5)
+    true = [max(0.0, 15.0 - 10.0 * i / fps) for i in range(60)]
+    lagged = [braking.update(i / fps, v) for i, v in enumerate(true)]
+    assert max(abs(a - b) for a, b in zip(lagged, true, strict=True)) <= 2.5 + 1e-9
+
+    recovering = RoadSpeedFilter(window_s=0.5)
+    outputs = [recovering.update(i / fps, 0.0 if i < 10 else 20.0) for i in range(60)]
+    assert all(abs(v - 20.0) < 1e-9 for v in outputs[10 + round(fps) :])
+    with pytest.raises(ValueError, match="window_s"):
+        RoadSpeedFilter(window_s=0.0)

@@ -246,6 +246,21 @@ def test_improved_stays_silent_on_safe_drives(scenario: str, seed: int) -> None:
     assert warned == [], f"false alarm frames {warned}"
 
 
+@pytest.mark.parametrize("weather", ["overcast", "foggy"])
+def test_improved_stays_silent_on_the_shaky_drive_in_dull_light(weather: str) -> None:
+    """Less contrast, so the shake's pitch swings the road's advance search off for frames in a
+    row (per frame: 0.4-3 m/s on six frames of 15): the median speed over 0.5 s still cancels the
+    road, and its markings do not grow into a warning (31 and 32 frames without the median)."""
+    from dataclasses import replace
+
+    run = warning_run(replace(make_scenario("shaky", seed=0), weather=weather), "improved")
+    speeds = np.array(run["road_speeds"][1:], dtype=float)
+    errors = np.abs(speeds / 15.0 - 1.0)
+    print(f"shaky in {weather}: road speed 90th pct error {np.percentile(errors, 90):.3f}")
+    assert run["warned"] == [], f"false alarm frames {run['warned']}"
+    assert np.percentile(errors, 90) < 0.05
+
+
 @pytest.mark.parametrize("config", OTHER_CONFIGS, ids=["1280x720", "60fps", "camera1.7m"])
 @pytest.mark.parametrize("scenario", ["shaky", "cut_in", "rear_view"])
 def test_improved_stays_silent_at_other_resolutions_rates_and_heights(scenario: str, config: tuple) -> None:

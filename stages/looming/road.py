@@ -25,6 +25,7 @@ defined there, and a vehicle's ground contact is always below it.
 
 from __future__ import annotations
 
+from collections import deque
 from dataclasses import dataclass
 
 import cv2
@@ -147,3 +148,47 @@ def compensate_road(
     rows = np.arange(current.shape[0])[:, None]
     valid &= (rows > horizon_row + margin_rows) & (map_y >= 0) & (map_y <= current.shape[0] - 1)
     return RoadCompensation(warped=warped, valid=valid, q=q)
+
+
+class RoadSpeedFilter:
+    """The camera's speed from the per-frame speeds the road's advance gives: the median of the
+    readings of the last ``window_s`` seconds that agree with it, within ``gate_mps`` plus what
+    ``max_accel_mps2`` allows since the last reading that agreed.
+
+    A car's speed changes by at most ~10 m/s per second (1 g), while the per-frame search jumps:
+    on the rendered shaky drive in overcast light it read 15 m/s, then -22 to 0 m/s on up to
+    seven frames in a row, and 10 of 16 frames in half a second, while the shake's pitch swung
+    the road; the road's markings, no longer cancelled, grew like an approaching car and warned.
+    A plain median over the window dipped to 7.6 m/s there. When no reading has agreed for a
+    whole window, the filter starts again from the median of that window's readings.
+    """
+
+    def __init__(self, window_s: float, gate_mps: float = 3.0, max_accel_mps2: float = 10.0) -> None:
+        if window_s <= 0 or gate_mps <= 0 or max_accel_mps2 < 0:
+            raise ValueError(
+                f"window_s and gate_mps must be positive and max_accel_mps2 >= 0, got {window_s}, "
+                f"{gate_mps}, {max_accel_mps2}"
+            )
+        self.window_s = window_s
+        self.gate_mps = gate_mps
+        self.max_accel_mps2 = max_accel_mps2
+        self._readings: deque[tuple[float, float]] = deque()
+        self._agreed: deque[tuple[float, float]] = deque()
+        self._speed: float | None = None
+
+    def update(self, time_s: float, speed_mps: float) -> float:
+        """Add this frame's reading (m/s); returns the filtered speed."""
+        for recent in (self._readings, self._agreed):
+            while recent and recent[0][0] < time_s - self.window_s:
+                recent.popleft()
+        self._readings.append((time_s, speed_mps))
+        if self._speed is not None and self._agreed:
+            since = time_s - self._agreed[-1][0]
+            if abs(speed_mps - self._speed) <= self.gate_mps + self.max_accel_mps2 * since:
+                self._agreed.append((time_s, speed_mps))
+        elif self._speed is None or not self._agreed:
+            # The start, or no reading agreed for a whole window: start from the window's median.
+            start = float(np.median([v for _, v in self._readings]))
+            self._agreed.extend(r for r in self._readings if abs(r[1] - start) <= self.gate_mps)
+        self._speed = float(np.median([v for _, v in self._agreed])) if self._agreed else self._speed
+        return self._speed if self._speed is not None else speed_mps

@@ -91,6 +91,9 @@ class ForegroundParams:
     # ``stages.looming.road``), so the road cancels and what stands on it remains.
     road_plane: bool = False
     max_speed_mps: float = 50.0  # bounds the search of the road's advance between the two frames
+    # The road's advance from the camera's speed over this many seconds (ours; 0 = each frame's
+    # own search): the median of the per-frame speeds (``stages.looming.road.RoadSpeedFilter``).
+    speed_window_s: float = 0.0
     # Frames wider than this are differenced shrunk to this width (ours, issue 12; 0 = as given).
     # The boxes come back in the frame's pixels, the mask stays at the working size. A 1280 px
     # frame costs a quarter of the pixels, and reference_width = working_width judges it exactly
@@ -111,6 +114,8 @@ class ForegroundParams:
             raise ValueError(f"min_area must be >= 0, got {self.min_area}")
         if self.working_width < 0:
             raise ValueError(f"working_width must be >= 0 (0 = the frame's own), got {self.working_width}")
+        if self.speed_window_s < 0:
+            raise ValueError(f"speed_window_s must be >= 0 (0 = per frame), got {self.speed_window_s}")
         if self.baseline_s < 0 or self.reference_width < 0:
             raise ValueError(
                 f"baseline_s and reference_width must be >= 0, got {self.baseline_s}, {self.reference_width}"

@@ -17,7 +17,7 @@ from replay.stacks.base import FrameContext, StageDef, StageRunner
 from stages.camera import CameraModel
 from stages.looming.lgmd import LGMD, LGMDParams
 from stages.looming.motion import GlobalMotion, GlobalMotionEstimator, GlobalMotionParams
-from stages.looming.road import compensate_road, estimate_advance
+from stages.looming.road import RoadSpeedFilter, compensate_road, estimate_advance
 from stages.looming.stabilization import StabilizationParams, Stabilized, Stabilizer
 from stages.looming.targets import (
     Foreground,
@@ -99,6 +99,7 @@ def _foreground(params: ForegroundParams, earlier: dict[str, Any]) -> StageRunne
     # ``baseline_s`` back is differenced, and with road_plane the advances since it add up.
     recent: deque[tuple[float, np.ndarray, np.ndarray | None, float]] = deque()
     scaled: dict[int, ForegroundParams] = {}
+    speed_filter = RoadSpeedFilter(params.speed_window_s) if params.speed_window_s > 0 else None
 
     def run(ctx: FrameContext) -> Foreground:
         # Every recording has a camera, calibrated or estimated (its horizon row is what counts).
@@ -124,8 +125,15 @@ def _foreground(params: ForegroundParams, earlier: dict[str, Any]) -> StageRunne
         q = 0.0
         if params.road_plane and camera is not None and recent:
             last_time, last_gray = recent[-1][0], recent[-1][1]
-            q_max = params.max_speed_mps * max(now - last_time, 1e-3) / (camera.fy * camera.mounting_height_m)
-            q = estimate_advance(last_gray, gray, camera.horizon_row(), camera.cx, q_max)
+            # q is the advance over f h: speed * interval / (f h).
+            per_mps = max(now - last_time, 1e-3) / (camera.fy * camera.mounting_height_m)
+            q = estimate_advance(
+                last_gray, gray, camera.horizon_row(), camera.cx, params.max_speed_mps * per_mps
+            )
+            # A repeated frame (10 fps footage in a 30 fps file) has moved by nothing: it neither
+            # advances the road nor says anything of the speed.
+            if speed_filter is not None and not np.array_equal(last_gray, gray):
+                q = speed_filter.update(now, q / per_mps) * per_mps
         recent.append((now, gray, valid, q))
         # Keep frames back to the baseline; difference against the newest at least that old (or
         # the oldest kept, early in a drive), and always against an earlier frame than this one.
@@ -139,13 +147,14 @@ def _foreground(params: ForegroundParams, earlier: dict[str, Any]) -> StageRunne
         working = gray.shape[1]
         if working not in scaled:
             scaled[working] = params.at_width(working)
+        chosen = scaled[working]
         if not params.road_plane or camera is None or len(recent) < 2:
-            found = extract_foreground(before, gray, scaled[working], valid=both)
+            found = extract_foreground(before, gray, chosen, valid=both)
         else:
             advance = sum(entry[3] for entry in list(recent)[1:])
             road = compensate_road(before, gray, camera.horizon_row(), camera.cx, advance)
             area = road.valid if both is None else road.valid & both
-            found = extract_foreground(road.warped, gray, scaled[working], valid=area)
+            found = extract_foreground(road.warped, gray, chosen, valid=area)
             span = max(now - before_time, 1e-3)
             found = replace(found, road_speed_mps=advance * camera.fy * camera.mounting_height_m / span)
         if scale_x == scale_y == 1.0:
