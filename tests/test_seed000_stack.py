@@ -327,3 +327,31 @@ def test_original_vs_improved_on_shaky_drives() -> None:
         counts[label] = (warnings, spikes)
         print(f"shaky ({label}): warning frames {warnings}, LGMD spikes {spikes}")
     assert counts["mild"][0]["improved"] == 0 and counts["heavy"][0]["improved"] == 0
+
+
+def test_a_stabiliser_reset_does_not_turn_the_frame_into_foreground() -> None:
+    """Each reset (|M| >= T1) moves the stabilised frame by the whole offset; the foreground moves
+    the frames it keeps by the same jump. On the shaky drive with T1 = 4 px (13 resets), the
+    foreground of the reset frames and the 0.2 s after them is no larger than the other frames'
+    90th percentile (without the move: 0.036 on the reset frames and 0.043 in the 0.2 s after them,
+    against a median of 0.008 on the others)."""
+    from replay.overrides import apply_settings, parse_setting
+
+    scenario = make_scenario("shaky", seed=0)
+    variant = apply_settings([load_variant("improved")], [parse_setting("stabilization.T1=4")])[0]
+    pipeline = Pipeline(variant, scenario.camera)
+    covered, resets = [], []
+    for synth in synthesize(scenario):
+        results = pipeline.process(Frame(synth.index, synth.timestamp_ns, synth.image))
+        covered.append(float(results["foreground"].mask.mean()))
+        if results["stabilization"].reset:
+            resets.append(synth.index)
+    covered_arr = np.array(covered)
+    after = sorted({i + k for i in resets for k in range(7) if i + k < len(covered)})
+    others = np.delete(covered_arr, after)
+    print(
+        f"{len(resets)} resets: foreground {covered_arr[resets].mean():.3f} on them, "
+        f"{covered_arr[after].mean():.3f} up to 0.2 s after, others median {np.median(others):.3f}"
+    )
+    assert len(resets) >= 5
+    assert covered_arr[after].mean() <= np.percentile(others, 90)

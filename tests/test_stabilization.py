@@ -67,6 +67,19 @@ def test_improved_removes_shake_and_keeps_the_pan() -> None:
     assert np.median([r.intended_motion[0] for r in results[20:]]) == pytest.approx(PAN_X, abs=0.2)
 
 
+def test_a_single_jolt_is_compensated_in_full() -> None:
+    """Formula 3's U(t) is the mean of the L frames before t: a 6 px jolt after still frames is
+    all shake (with the jolt's own frame in the mean, 1/L of it was taken for intended motion)."""
+    stabilizer = Stabilizer(StabilizationParams(L=15, T1=30.0))
+    image = np.zeros((80, 80), np.uint8)
+    for _ in range(20):
+        stabilizer.update(image, (0.0, 0.0))
+    jolt = stabilizer.update(image, (6.0, -3.0))
+    assert jolt.intended_motion == (0.0, 0.0)
+    assert jolt.shake == (6.0, -3.0)
+    assert jolt.compensation == (-6.0, 3.0)
+
+
 def test_stabilised_frames_have_higher_itf_than_the_input() -> None:
     frames = shaky_sequence(60)
     border = 40

@@ -2,13 +2,20 @@
 
 Per frame t, with v(t) the global motion vector (formulas 1-2, ``stages.motion``):
 
-* memory scale: U(t) = mean of v over the last ``L`` frames, the motion the driver intends (a
-  pan, a slow pitch on a hill); what is left, v(t) - U(t), is shake;
+* memory scale: U(t) = mean of v over the ``L`` frames before t, the motion the driver intends
+  (a pan, a slow pitch on a hill); what is left, v(t) - U(t), is shake;
 * cumulative offset (formula 3): M(t) = M(t-1) + v(t) - U(t), where the frame now sits relative to
   where it would be without the shake;
 * compensation: the frame is shifted by -M(t), the opposite way;
 * maximum offset: when |M| reaches ``T1`` (either axis) M is reset to 0. The paper resets M when
   M >= T1; we compare each axis' magnitude, since a negative offset runs off the frame just the same.
+* M is a signed sum per axis, where the paper's M grows by the shake's magnitude. A magnitude
+  cannot say which way to shift the frame, and it grows under any shake, even one that comes back:
+  on the rendered shaky drive (seed 0, 5 s) a magnitude M reaches T1 = 30 px 4 times, each reset a
+  jump of the whole frame; the signed offset never does (it stays within the shake's amplitude).
+* U(t) leaves out frame t: with it, a jolt of s px was compensated by (1 - 1/L) s only
+  (tests/test_stabilization.py). After a reset, the foreground stage moves the frames it keeps
+  by the same jump (replay/stacks/looming/wiring.py).
 
 The "original" variant compensates the raw global motion: ``L = 0`` means no memory, U = 0, so
 every motion, intended or not, accumulates into M (and the frame snaps back at every T1 reset).
@@ -85,11 +92,11 @@ class Stabilizer:
     def update(self, image: np.ndarray, motion: tuple[float, float], valid: bool = True) -> Stabilized:
         """Stabilise ``image`` given its global motion vector relative to the previous frame."""
         v = np.asarray(motion, dtype=np.float64) if valid else np.zeros(2)
+        # U(t) is the mean of the L frames before this one (formula 3): with this frame's own
+        # motion in the mean, a jolt of s px was compensated by only (1 - 1/L) s.
+        intended = np.mean(self._recent, axis=0) if self.params.L > 0 and self._recent else np.zeros(2)
         if self.params.L > 0:
             self._recent.append(v)
-            intended = np.mean(self._recent, axis=0)
-        else:
-            intended = np.zeros(2)
         shake = v - intended
         self._offset = self._offset + shake
         reset = bool(np.any(np.abs(self._offset) >= self.params.T1))
@@ -116,6 +123,8 @@ def psnr(a: np.ndarray, b: np.ndarray, border: int = 0, max_value: float = 255.0
     if border:
         a = a[border:-border, border:-border]
         b = b[border:-border, border:-border]
+    if a.size == 0:  # a frame no wider than twice the border has no interior to compare
+        return math.nan
     # cv2.norm sums the squares in double precision without float64 copies of the frames.
     mse = cv2.norm(a, b, cv2.NORM_L2SQR) / a.size
     return math.inf if mse == 0.0 else 10.0 * math.log10(max_value**2 / mse)

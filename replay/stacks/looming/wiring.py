@@ -18,7 +18,7 @@ from stages.camera import CameraModel
 from stages.looming.lgmd import LGMD, LGMDParams
 from stages.looming.motion import GlobalMotion, GlobalMotionEstimator, GlobalMotionParams
 from stages.looming.road import RoadSpeedFilter, compensate_road, estimate_advance
-from stages.looming.stabilization import StabilizationParams, Stabilized, Stabilizer
+from stages.looming.stabilization import StabilizationParams, Stabilized, Stabilizer, shift_image
 from stages.looming.targets import (
     Foreground,
     ForegroundParams,
@@ -90,6 +90,16 @@ def _valid_area(shape: tuple[int, int], compensation: tuple[float, float]) -> np
     return valid
 
 
+def _moved(
+    image: np.ndarray, valid: np.ndarray | None, shift: tuple[float, float]
+) -> tuple[np.ndarray, np.ndarray]:
+    """A kept frame and its valid area shifted by ``shift`` (px): where it is in the frames after a
+    stabiliser reset. Pixels shifted in from outside are not valid."""
+    area = np.ones(image.shape, bool) if valid is None else valid
+    inside = shift_image(area.view(np.uint8) * np.uint8(255), shift) == 255
+    return shift_image(image, shift), inside
+
+
 def time_s(ctx: FrameContext) -> float:
     return ctx.frame.timestamp_ns * 1e-9
 
@@ -100,6 +110,7 @@ def _foreground(params: ForegroundParams, earlier: dict[str, Any]) -> StageRunne
     recent: deque[tuple[float, np.ndarray, np.ndarray | None, float]] = deque()
     scaled: dict[int, ForegroundParams] = {}
     speed_filter = RoadSpeedFilter(params.speed_window_s) if params.speed_window_s > 0 else None
+    last_compensation: list[tuple[float, float]] = []
 
     def run(ctx: FrameContext) -> Foreground:
         # Every recording has a camera, calibrated or estimated (its horizon row is what counts).
@@ -122,6 +133,16 @@ def _foreground(params: ForegroundParams, earlier: dict[str, Any]) -> StageRunne
         valid = _valid_area(gray.shape, compensation) if compensation is not None else None
         if recent and recent[-1][1].shape != gray.shape:
             recent.clear()
+        if stabilized is not None and stabilized.reset and last_compensation and compensation is not None:
+            # M went back to 0 (T1): this frame jumped by the whole offset against the kept ones.
+            # Moved by the same jump, they are differenced like with like (before, a quarter of
+            # the frame became foreground for the 0.2 s after each reset).
+            jump = (compensation[0] - last_compensation[0][0], compensation[1] - last_compensation[0][1])
+            moved = [(t, *_moved(g, v, jump), adv) for t, g, v, adv in recent]
+            recent.clear()
+            recent.extend(moved)
+        if compensation is not None:
+            last_compensation[:] = [compensation]
         q = 0.0
         if params.road_plane and camera is not None and recent:
             last_time, last_gray = recent[-1][0], recent[-1][1]
