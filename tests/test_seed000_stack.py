@@ -246,6 +246,32 @@ def test_improved_stays_silent_on_safe_drives(scenario: str, seed: int) -> None:
     assert warned == [], f"false alarm frames {warned}"
 
 
+@pytest.mark.parametrize(
+    ("seed", "config"), [(4, DEFAULT_CONFIG), (1, OTHER_CONFIGS[1])], ids=["seed4", "seed1-60fps"]
+)
+def test_in_fog_the_weather_equalises_the_foreground_and_the_warning_comes_in_time(
+    seed: int, config: tuple
+) -> None:
+    """The weather stage's label adapts the foreground: in fog both frames are contrast-equalised.
+    Held out (chosen on seeds 0-2 at 30 fps), the first warning comes at a true TTC of at least
+    2.0 s, NHTSA's FCW test's lower end (without the equalisation: 1.88 s on seed 4, 1.87 s on
+    seed 1 at 60 fps)."""
+    from dataclasses import replace
+
+    scenario = replace(configured("approach", seed, config), weather="foggy")
+    pipeline = Pipeline(load_variant("improved"), scenario.camera)
+    first_ttc, equalized = None, []
+    for synth in synthesize(scenario):
+        results = pipeline.process(Frame(synth.index, synth.timestamp_ns, synth.image))
+        equalized.append(results["foreground"].equalized)
+        if first_ttc is None and results["collision_warning"].level == 2:
+            ttcs = [o.ttc_s for o in synth.ground_truth.objects if o.lane == 0 and o.ttc_s is not None]
+            first_ttc = min(ttcs)
+    print(f"approach seed {seed} at {config} in fog: first warning at true TTC {first_ttc:.2f} s")
+    assert np.mean(equalized[round(scenario.fps) :]) > 0.95  # after the first second's weather
+    assert first_ttc is not None and 2.0 <= first_ttc <= MAX_WARNING_TTC_S
+
+
 @pytest.mark.parametrize("weather", ["overcast", "foggy"])
 def test_improved_stays_silent_on_the_shaky_drive_in_dull_light(weather: str) -> None:
     """Less contrast, so the shake's pitch swings the road's advance search off for frames in a

@@ -95,3 +95,17 @@ def test_accuracy_at_other_frame_sizes(size: tuple[int, int]) -> None:
                 total += 1
     print(f"weather accuracy at {width}x{height}: {correct / total:.3f} on {total} frames")
     assert correct / total >= 0.90
+
+
+def test_the_prevailing_weather_ignores_a_flicker() -> None:
+    """What the weather adapts follows the label most frequent over the last second: a few frames
+    read otherwise (c29 reads overcast on 10 of its 242 frames) change nothing; a lasting
+    change takes over within the window."""
+    from stages.looming.weather import PrevailingWeather
+
+    prevailing = PrevailingWeather(window_s=1.0)
+    labels = ["sunny"] * 30 + ["overcast"] * 6 + ["sunny"] * 30 + ["foggy"] * 60
+    out = [prevailing.update(i / 30.0, label) for i, label in enumerate(labels)]
+    assert set(out[:66]) == {"sunny"}
+    switched = out.index("foggy")
+    assert 66 < switched <= 66 + 16 and set(out[switched:]) == {"foggy"}

@@ -100,6 +100,15 @@ class ForegroundParams:
     # as a frame that size: at 1280x720 the foreground of ``improved`` took 20 ms, at 640 px 5 ms
     # (bench/bench_perf.py).
     working_width: int = 0
+    # The weather adapts the foreground (ours; the paper recognises the weather without saying
+    # what it changes): under these labels of ``stages.looming.weather`` both frames are
+    # contrast-equalised (CLAHE, ``equalize_clip_limit``, ``equalize_tiles`` per side) before
+    # they are differenced. Fog takes contrast away with distance, so a car's edges differ by less
+    # than the threshold until it is near; equalising restores them where lowering the threshold
+    # let the road's noise through (the variant file gives the numbers).
+    equalize_weather: tuple[str, ...] = ()
+    equalize_clip_limit: float = 2.0
+    equalize_tiles: int = 8
 
     def at_width(self, width: int) -> ForegroundParams:
         """These parameters for frames ``width`` px wide."""
@@ -114,6 +123,17 @@ class ForegroundParams:
             raise ValueError(f"min_area must be >= 0, got {self.min_area}")
         if self.working_width < 0:
             raise ValueError(f"working_width must be >= 0 (0 = the frame's own), got {self.working_width}")
+        from stages.looming.weather import LABELS
+
+        if not set(self.equalize_weather) <= set(LABELS):
+            raise ValueError(
+                f"equalize_weather must be some of {list(LABELS)}, got {list(self.equalize_weather)}"
+            )
+        if self.equalize_clip_limit <= 0 or self.equalize_tiles < 1:
+            raise ValueError(
+                f"equalize_clip_limit must be > 0 and equalize_tiles >= 1, got {self.equalize_clip_limit}, "
+                f"{self.equalize_tiles}"
+            )
         if self.speed_window_s < 0:
             raise ValueError(f"speed_window_s must be >= 0 (0 = per frame), got {self.speed_window_s}")
         if self.baseline_s < 0 or self.reference_width < 0:
@@ -135,6 +155,14 @@ class Foreground:
     # Frame pixels per pixel of ``difference`` and ``mask``, x and y (> 1 when found at a working
     # width; ``boxes`` and ``areas`` are in frame pixels either way).
     scale: tuple[float, float] = (1.0, 1.0)
+    equalized: bool = False  # the frames were contrast-equalised for the weather
+
+
+def equalize_contrast(gray: np.ndarray, clip_limit: float, tiles: int) -> np.ndarray:
+    """Contrast-limited adaptive histogram equalisation (CLAHE) of a grey frame: each of
+    ``tiles`` x ``tiles`` regions is stretched to its own range, the stretch limited by
+    ``clip_limit`` so that a flat region's noise is not blown up."""
+    return cv2.createCLAHE(clipLimit=clip_limit, tileGridSize=(tiles, tiles)).apply(gray)
 
 
 def _kernel(size: int) -> np.ndarray | None:

@@ -21,6 +21,7 @@ the form but not the weights a_ij: we fit them (multinomial logistic regression)
 
 from __future__ import annotations
 
+from collections import Counter, deque
 from dataclasses import dataclass
 
 import cv2
@@ -165,3 +166,27 @@ class WeatherClassifier:
         scores = self._a[:, 0] + self._a[:, 1:] @ x
         label = LABELS[int(np.argmax(scores))]
         return Weather(features, (float(scores[0]), float(scores[1]), float(scores[2])), label)
+
+
+class PrevailingWeather:
+    """The label most frequent over the last ``window_s`` seconds (ties: the latest of them).
+
+    Weather changes over minutes, while the per-frame label flickers where two scores are close
+    (c29: 10 frames of 242 read overcast, 6 of them just before its collision); what the weather adapts must
+    not switch from frame to frame.
+    """
+
+    def __init__(self, window_s: float = 1.0) -> None:
+        if window_s < 0:
+            raise ValueError(f"window_s must be >= 0, got {window_s}")
+        self.window_s = window_s
+        self._recent: deque[tuple[float, str]] = deque()
+
+    def update(self, time_s: float, label: str) -> str:
+        """Add this frame's label; returns the prevailing one."""
+        self._recent.append((time_s, label))
+        while self._recent[0][0] < time_s - self.window_s:
+            self._recent.popleft()
+        counts = Counter(name for _, name in self._recent)
+        most = max(counts.values())
+        return next(name for _, name in reversed(self._recent) if counts[name] == most)

@@ -23,12 +23,13 @@ from stages.looming.targets import (
     Foreground,
     ForegroundParams,
     RegionSynthesisParams,
+    equalize_contrast,
     extract_foreground,
     synthesize_regions,
 )
 from stages.looming.tracking import TargetTracker, TrackerParams, TrackingResult
 from stages.looming.warning import CollisionWarner, CollisionWarningParams, target_potential
-from stages.looming.weather import WeatherClassifier, WeatherParams
+from stages.looming.weather import PrevailingWeather, WeatherClassifier, WeatherParams
 
 
 def stabilized_gray(ctx: FrameContext) -> np.ndarray:
@@ -111,6 +112,7 @@ def _foreground(params: ForegroundParams, earlier: dict[str, Any]) -> StageRunne
     scaled: dict[int, ForegroundParams] = {}
     speed_filter = RoadSpeedFilter(params.speed_window_s) if params.speed_window_s > 0 else None
     last_compensation: list[tuple[float, float]] = []
+    prevailing = PrevailingWeather()
 
     def run(ctx: FrameContext) -> Foreground:
         # Every recording has a camera, calibrated or estimated (its horizon row is what counts).
@@ -169,15 +171,25 @@ def _foreground(params: ForegroundParams, earlier: dict[str, Any]) -> StageRunne
         if working not in scaled:
             scaled[working] = params.at_width(working)
         chosen = scaled[working]
+        # The frames are kept as they came; the weather of the moment decides how both are seen.
+        equalized = bool(params.equalize_weather) and (
+            prevailing.update(now, ctx.results["weather"].label) in params.equalize_weather
+        )
+        current = gray
+        if equalized:
+            before = equalize_contrast(before, params.equalize_clip_limit, params.equalize_tiles)
+            current = equalize_contrast(gray, params.equalize_clip_limit, params.equalize_tiles)
         if not params.road_plane or camera is None or len(recent) < 2:
-            found = extract_foreground(before, gray, chosen, valid=both)
+            found = extract_foreground(before, current, chosen, valid=both)
         else:
             advance = sum(entry[3] for entry in list(recent)[1:])
-            road = compensate_road(before, gray, camera.horizon_row(), camera.cx, advance)
+            road = compensate_road(before, current, camera.horizon_row(), camera.cx, advance)
             area = road.valid if both is None else road.valid & both
-            found = extract_foreground(road.warped, gray, chosen, valid=area)
+            found = extract_foreground(road.warped, current, chosen, valid=area)
             span = max(now - before_time, 1e-3)
             found = replace(found, road_speed_mps=advance * camera.fy * camera.mounting_height_m / span)
+        if equalized:
+            found = replace(found, equalized=True)
         if scale_x == scale_y == 1.0:
             return found
         return replace(
@@ -273,11 +285,15 @@ def _lgmd_requires(values: dict[str, Any]) -> tuple[str, ...]:
     return ("foreground",) if values.get("foreground_mask") else ()
 
 
+def _foreground_requires(values: dict[str, Any]) -> tuple[str, ...]:
+    return ("weather",) if values.get("equalize_weather") else ()
+
+
 STAGES: dict[str, StageDef] = {
     "global_motion": StageDef(GlobalMotionParams, _global_motion, requires=()),
     "stabilization": StageDef(StabilizationParams, _stabilization, requires=("global_motion",)),
     "weather": StageDef(WeatherParams, _weather, requires=()),
-    "foreground": StageDef(ForegroundParams, _foreground, requires=()),
+    "foreground": StageDef(ForegroundParams, _foreground, requires=(), requires_when=_foreground_requires),
     "regions": StageDef(RegionSynthesisParams, _regions, requires=("foreground",)),
     "tracking": StageDef(TrackerParams, _tracking, requires=("regions",)),
     "lgmd": StageDef(LGMDStageParams, _lgmd, requires_when=_lgmd_requires),
