@@ -237,3 +237,19 @@ def test_a_warning_is_held_for_hold_s() -> None:
     levels = [w.update((), {}, 0.0, 10.0, time_s=i / 30, field_spike=s).level for i, s in enumerate(spikes)]
     # Last raised at frame 2 (t = 1/15 s): on through t = 0.5 + 1/15 s, frame 17; off from 18.
     assert levels[:18] == [2] * 18 and set(levels[18:]) == {0}
+
+
+def test_where_the_road_did_not_cancel_a_flat_box_is_road_texture() -> None:
+    """A 0.12 m tall patch on the road 8 m ahead (a manhole cover's box, as on the real head-on
+    clip: 31 x 7 px) passes the ground gate while the road cancelled (the band under a vehicle is
+    as flat), and is left out of a plain difference, where a car's body (1.5 m) is kept."""
+    params = CollisionWarningParams(gate="ground", min_height_m=0.01, min_height_plain_m=0.3)
+    w = CollisionWarner(params, HORIZON, WIDTH, camera_height_m=1.2)
+    patch = timed_track(1, lambda t: car_box(8.0, height_m=0.12), np.arange(3) / 30)
+    car = timed_track(2, lambda t: car_box(8.0), np.arange(3) / 30)
+    top, bottom = patch.box[1], patch.box[3]
+    assert (bottom - top) * 1.2 / (bottom - HORIZON) == pytest.approx(0.12)
+    w.update((), {}, ffi=0.0, T_ffi=10.0, road_cancelled=True)
+    assert w._in_gate(patch) and w._in_gate(car)
+    w.update((), {}, ffi=0.0, T_ffi=10.0, road_cancelled=False)
+    assert not w._in_gate(patch) and w._in_gate(car)

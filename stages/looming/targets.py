@@ -156,6 +156,9 @@ class Foreground:
     # width; ``boxes`` and ``areas`` are in frame pixels either way).
     scale: tuple[float, float] = (1.0, 1.0)
     equalized: bool = False  # the frames were contrast-equalised for the weather
+    # The road-plane warp moved the image's bottom row by at least a pixel: the road cancelled, and
+    # a vehicle shows as the band under it. False: a plain difference (no advance found, or none).
+    road_cancelled: bool = False
 
 
 def equalize_contrast(gray: np.ndarray, clip_limit: float, tiles: int) -> np.ndarray:

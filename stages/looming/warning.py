@@ -104,6 +104,10 @@ class CollisionWarningParams:
     # (it stands on the road and is at least ``min_height_m`` tall there), or "none".
     gate: str = "horizon"
     min_height_m: float = 0.5  # "ground" gate: the least height of an obstacle, metres
+    # The same on frames where the road did not cancel (no advance found: a plain difference;
+    # ours, 0 = min_height_m). A vehicle then shows its body, and a flat box is the road's own
+    # texture coming closer (a manhole cover or a patch, whose growth is that of an obstacle).
+    min_height_plain_m: float = 0.0
     # How sigma_A moves: "ffi" (raised by whole-field motion, kappa) or "adaptive" (relaxes from
     # sigma_A towards the quiet scene's membrane potential plus ``sigma_A_margin``, time constant
     # ``sigma_A_tau_s``, and holds while any target is dangerous).
@@ -150,6 +154,8 @@ class CollisionWarningParams:
             raise ValueError(f"sigma_A_rule must be 'ffi' or 'adaptive', got {self.sigma_A_rule!r}")
         if min(self.T_seconds, self.min_age_s, self.expansion_min, self.reference_width, self.hold_s) < 0:
             raise ValueError("T_seconds, min_age_s, expansion_min, reference_width and hold_s must be >= 0")
+        if self.min_height_plain_m < 0:
+            raise ValueError(f"min_height_plain_m must be >= 0, got {self.min_height_plain_m}")
         if self.sigma_A_tau_s <= 0 or self.min_height_m <= 0:
             raise ValueError("sigma_A_tau_s and min_height_m must be positive")
 
@@ -245,6 +251,7 @@ class CollisionWarner:
         self._frame_interval: float | None = None
         self._field_streak = 0
         self._warned_at: float | None = None
+        self._road_cancelled = True
 
     def _frames(self, seconds: float, frames: int) -> int:
         """``seconds`` as a frame count at the drive's frame rate, or ``frames`` when not given."""
@@ -298,7 +305,10 @@ class CollisionWarner:
         if bottom < self.horizon_row + margin or not self.camera_height_m:
             return False
         below = bottom - self.horizon_row
-        return bottom - top >= below * self.params.min_height_m / self.camera_height_m
+        least = self.params.min_height_m
+        if not self._road_cancelled and self.params.min_height_plain_m > 0:
+            least = self.params.min_height_plain_m
+        return bottom - top >= below * least / self.camera_height_m
 
     def _clipped(self, track: Track) -> bool:
         """Did the box touch the left or right image border in its motion curve?"""
@@ -347,10 +357,13 @@ class CollisionWarner:
         time_s: float | None = None,
         membrane_potential: float = 0.5,
         field_spike: bool = False,
+        road_cancelled: bool = True,
     ) -> CollisionWarning:
         """``behaviour`` maps track id to its network output; ``ffi``/``T_ffi``, the whole field's
-        ``membrane_potential`` and whether it spiked, from the LGMD; ``time_s`` the frame's time."""
+        ``membrane_potential`` and whether it spiked, from the LGMD; ``time_s`` the frame's time;
+        ``road_cancelled``, whether the foreground cancelled the road (else a plain difference)."""
         p = self.params
+        self._road_cancelled = road_cancelled
         dt = None
         if time_s is not None and self._last_time is not None and time_s > self._last_time:
             dt = time_s - self._last_time

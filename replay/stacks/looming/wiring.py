@@ -187,7 +187,13 @@ def _foreground(params: ForegroundParams, earlier: dict[str, Any]) -> StageRunne
             area = road.valid if both is None else road.valid & both
             found = extract_foreground(road.warped, current, chosen, valid=area)
             span = max(now - before_time, 1e-3)
-            found = replace(found, road_speed_mps=advance * camera.fy * camera.mounting_height_m / span)
+            below = gray.shape[0] - 1 - camera.horizon_row()
+            shift = below * advance * below / (1.0 + advance * below) if below > 0 else 0.0
+            found = replace(
+                found,
+                road_speed_mps=advance * camera.fy * camera.mounting_height_m / span,
+                road_cancelled=abs(shift) >= 1.0,
+            )
         if equalized:
             found = replace(found, equalized=True)
         if scale_x == scale_y == 1.0:
@@ -268,6 +274,7 @@ def _collision_warning(params: CollisionWarningParams, earlier: dict[str, Any]) 
         behaviour = {
             t.track_id: target_potential(lgmd.summation, t.box, scale, lgmd_params.C_sig) for t in tracks
         }
+        foreground: Foreground | None = ctx.results.get("foreground")
         return warner.update(
             tracks,
             behaviour,
@@ -276,6 +283,7 @@ def _collision_warning(params: CollisionWarningParams, earlier: dict[str, Any]) 
             time_s=time_s(ctx),
             membrane_potential=lgmd.membrane_potential,
             field_spike=lgmd.spike,
+            road_cancelled=foreground.road_cancelled if foreground is not None else True,
         )
 
     return run
