@@ -319,3 +319,11 @@ def _(result: CollisionWarning) -> tuple[object, str, str]:
 @event_state.register
 def _(result: Weather) -> tuple[object, str, str]:
     return result.label, f"weather: {result.label}", rr.TextLogLevel.INFO
+
+
+@event_state.register
+def _(result: Foreground) -> tuple[object, str, str]:
+    # Why the targets look as they do: the band under a vehicle (road cancelled) or its body.
+    how = "road cancelled" if result.road_cancelled else "plain difference (road not cancelled)"
+    text = f"foreground: {how}" + (", frames contrast-equalised for fog" if result.equalized else "")
+    return (result.road_cancelled, result.equalized), text, rr.TextLogLevel.INFO
