@@ -32,6 +32,24 @@ def test_known_translation_of_a_texture(shift: tuple[float, float], params: Glob
     assert np.allclose(result.vector, shift, atol=0.3), result.vector
 
 
+def test_the_search_range_grows_with_the_frame_width() -> None:
+    """A 5.4 px shake at 640 px is 16.2 px at 1920x1080: past the paper's 12 px range, found when
+    the range is meant at 640 px (36 px at 1920). Frames narrower than 640 px keep the 12 px and
+    1 px as given (tests/test_seed000_stack.py and the real 432 px clips)."""
+    shift = (16.2, -9.0)
+    gray = cv2.cvtColor(textured_image(5, 1920, 1080), cv2.COLOR_BGR2GRAY)
+    matrix = np.float32([[1, 0, shift[0]], [0, 1, shift[1]]])
+    moved = cv2.warpAffine(gray, matrix, (1920, 1080), borderMode=cv2.BORDER_REFLECT)
+    for params, found in ((GlobalMotionParams(), False), (GlobalMotionParams(reference_width=640), True)):
+        estimator = GlobalMotionEstimator(params.at_width(1920))
+        estimator.update(gray)
+        result = estimator.update(moved)
+        assert (result.valid and np.allclose(result.vector, shift, atol=0.3)) == found, result.vector
+    small = GlobalMotionParams(reference_width=640).at_width(432)
+    assert (small.search_range, small.sigma_h) == (12, 1.0)
+    assert GlobalMotionParams(reference_width=640).at_width(1280).search_range == 24
+
+
 def test_grid_leaves_out_the_top_quarter_and_the_middle_cell() -> None:
     cells = cell_grid(640, 360, GlobalMotionParams(r=9))
     assert len(cells) == 8

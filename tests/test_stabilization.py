@@ -110,3 +110,9 @@ def test_invalid_parameters() -> None:
         StabilizationParams(L=-1)
     with pytest.raises(ValueError):
         StabilizationParams(T1=0.0)
+
+
+def test_the_maximum_offset_is_meant_at_the_reference_width() -> None:
+    assert StabilizationParams(T1=30.0, reference_width=640).at_width(1280).T1 == 60.0
+    assert StabilizationParams(T1=30.0, reference_width=640).at_width(432).T1 == pytest.approx(20.25)
+    assert StabilizationParams(T1=30.0).at_width(1280).T1 == 30.0

@@ -32,7 +32,7 @@ Vectors are the displacement of image content from the previous frame to this on
 from __future__ import annotations
 
 import math
-from dataclasses import dataclass
+from dataclasses import dataclass, replace
 
 import cv2
 import numpy as np
@@ -51,6 +51,24 @@ class GlobalMotionParams:
     # Formula 2 needs a consensus: with fewer inlier cells than this the frame's motion is unknown
     # (invalid, and the stabiliser holds) rather than one cell's say (ours; 1 = the paper).
     min_support: int = 1
+    # search_range and sigma_h are meant at this image width (ours; 0 = pixels as given): a shake
+    # of a given angle is twice the pixels at twice the width, and so is what the cells disagree by
+    # (``at_width``: wider frames only).
+    reference_width: float = 0.0
+
+    def at_width(self, width: int) -> GlobalMotionParams:
+        """These parameters for frames ``width`` px wide."""
+        if not self.reference_width:
+            return self
+        # Both grow with wider frames and never shrink below what is given: sigma_h's 1 px is the
+        # cells' own noise (compression blocks, the sub-pixel fit), which does not shrink with the
+        # image, and real footage at 432 px steps by more than the scaled range (8 px) where it
+        # repeats frames (a 10 fps clip in a 30 fps file moves three frames' worth at once): c29 and
+        # the crossing-car clip lost their alarms with it.
+        k = max(1.0, width / self.reference_width)
+        return replace(
+            self, search_range=round(self.search_range * k), sigma_h=self.sigma_h * k, reference_width=0.0
+        )
 
     def __post_init__(self) -> None:
         side = math.isqrt(self.r)

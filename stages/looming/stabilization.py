@@ -36,11 +36,18 @@ from dataclasses import dataclass
 import cv2
 import numpy as np
 
+from stages.looming.units import scaled_to_width
+
 
 @dataclass(frozen=True)
 class StabilizationParams:
     L: int = 15  # memory scale, frames (0 = no memory: compensate the raw motion, the "original")
     T1: float = 30.0  # maximum offset, pixels: |M| >= T1 resets M
+    reference_width: float = 0.0  # T1 is meant at this image width (ours; 0 = pixels as given)
+
+    def at_width(self, width: int) -> StabilizationParams:
+        """These parameters for frames ``width`` px wide."""
+        return scaled_to_width(self, width, lengths=("T1",))
 
     def __post_init__(self) -> None:
         if self.L < 0:

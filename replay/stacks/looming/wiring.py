@@ -45,13 +45,18 @@ _CONFIRMED_AGE = 5
 
 
 def _global_motion(params: GlobalMotionParams, earlier: dict[str, Any]) -> StageRunner:
-    estimator = GlobalMotionEstimator(params)
+    estimators: dict[int, GlobalMotionEstimator] = {}
     # The results of the last frames (filled in by the later stages of each frame): their tracked
     # targets move on their own and are left out of this frame's global motion. Three frames, so
     # a target its tracker loses for a frame or two still counts.
     previous: deque[dict[str, Any]] = deque(maxlen=3)
 
     def run(ctx: FrameContext) -> GlobalMotion:
+        width = ctx.gray.shape[1]
+        if width not in estimators:  # the pixel sizes for this drive's width
+            estimators.clear()
+            estimators[width] = GlobalMotionEstimator(params.at_width(width))
+        estimator = estimators[width]
         trackings = [r["tracking"] for r in previous if "tracking" in r]
         previous.append(ctx.results)
         if not params.exclude_targets or not trackings:
@@ -63,9 +68,14 @@ def _global_motion(params: GlobalMotionParams, earlier: dict[str, Any]) -> Stage
 
 
 def _stabilization(params: StabilizationParams, earlier: dict[str, Any]) -> StageRunner:
-    stabilizer = Stabilizer(params)
+    stabilizers: dict[int, Stabilizer] = {}
 
     def run(ctx: FrameContext) -> Stabilized:
+        width = ctx.gray.shape[1]
+        if width not in stabilizers:  # T1 for this drive's width
+            stabilizers.clear()
+            stabilizers[width] = Stabilizer(params.at_width(width))
+        stabilizer = stabilizers[width]
         motion: GlobalMotion = ctx.results["global_motion"]
         # The grey frame: every later stage reads the stabilised frame in grey, and the viewer
         # shows it as the camera image under the same shift (drawing.py), so a colour warp
