@@ -222,3 +222,38 @@ def test_invalid_parameters() -> None:
         LGMDParams(w_f=1.0)
     with pytest.raises(ValueError):
         LGMD().step(np.zeros((4, 4, 4, 4), dtype=np.uint8))
+
+
+def _first_spike_before_collision(fps: float, at_own_rate: bool) -> float | None:
+    """The looming square (l/|v| = 80 ms) through seed 000's LGMD stage at ``fps``: seconds
+    before collision of the first spike (None: none)."""
+    from replay.frames import Frame
+    from replay.stacks.base import FrameContext
+    from replay.stacks.looming.wiring import STAGES, LGMDStageParams
+
+    params = LGMDStageParams(time_interval=1000.0 / 30.0, at_own_rate=at_own_rate)
+    run = STAGES["lgmd"].build(params, {})
+    n = int(round(DURATION_S * fps))
+    for i in range(n):
+        tau = (n - i) / fps
+        half = min(FOCAL_PX * 0.08 / tau, SIZE)
+        frame = cv2.cvtColor(_square_frame(half), cv2.COLOR_GRAY2BGR)
+        if run(FrameContext(Frame(i, round(i / fps * 1e9), frame))).spike:
+            return tau
+    return None
+
+
+def test_the_network_steps_at_its_own_rate_on_faster_footage() -> None:
+    """Its thresholds are grey-level changes per 1/30 s. At 60 fps, stepping on every frame halves
+    each change and the first spike comes later; stepping 1/30 s apart (``at_own_rate``, the
+    improved variant) it comes within one 30 fps frame of the 30 fps time."""
+    at_30 = _first_spike_before_collision(30.0, at_own_rate=True)
+    assert at_30 == _first_spike_before_collision(30.0, at_own_rate=False)
+    own = _first_spike_before_collision(60.0, at_own_rate=True)
+    every_frame = _first_spike_before_collision(60.0, at_own_rate=False)
+    print(
+        f"first spike before collision: 30 fps {at_30:.3f} s; 60 fps {own:.3f} s at its own rate, {every_frame}"
+    )
+    assert at_30 is not None and own is not None
+    assert abs(own - at_30) <= 1.0 / 30.0 + 1e-9
+    assert every_frame is None or every_frame < own - 1.0 / 30.0

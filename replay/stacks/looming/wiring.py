@@ -248,6 +248,10 @@ class LGMDStageParams(LGMDParams):
 
     input: Literal["raw", "stabilized"] = "raw"  # original: raw frames; improved: stabilised
     foreground_mask: bool = False  # improved: the foreground mask gates the photoreceptors
+    # Step at the network's own rate, 1000 / time_interval Hz (ours): its thresholds are grey-level
+    # changes per 1/30 s, so on faster footage it steps on the frames that far apart and its
+    # result holds in between (at 60 fps a car's edges move half as far per frame).
+    at_own_rate: bool = False
 
     def __post_init__(self) -> None:
         super().__post_init__()
@@ -257,11 +261,18 @@ class LGMDStageParams(LGMDParams):
 
 def _lgmd(params: LGMDStageParams, earlier: dict[str, Any]) -> StageRunner:
     network = LGMD(params)
+    last: list[tuple[float, Any]] = []  # (time, result) of the network's last step
 
     def run(ctx: FrameContext) -> Any:
+        now = time_s(ctx)
+        # A quarter interval of slack: 30 fps footage whose timestamps jitter steps every frame.
+        if params.at_own_rate and last and 0 <= now - last[0][0] < 0.75 * params.time_interval / 1000.0:
+            return last[0][1]
         frame = stabilized_gray(ctx) if params.input == "stabilized" else ctx.gray
         mask = ctx.results["foreground"].mask if params.foreground_mask else None
-        return network.step(frame, mask)
+        result = network.step(frame, mask)
+        last[:] = [(now, result)]
+        return result
 
     return run
 
