@@ -251,9 +251,7 @@ def test_the_network_steps_at_its_own_rate_on_faster_footage() -> None:
     assert at_30 == _first_spike_before_collision(30.0, at_own_rate=False)
     own = _first_spike_before_collision(60.0, at_own_rate=True)
     every_frame = _first_spike_before_collision(60.0, at_own_rate=False)
-    print(
-        f"first spike before collision: 30 fps {at_30:.3f} s; 60 fps {own:.3f} s at its own rate, {every_frame}"
-    )
+    print(f"first spike: 30 fps {at_30:.3f} s; 60 fps {own:.3f} s at its own rate, {every_frame} every frame")
     assert at_30 is not None and own is not None
     assert abs(own - at_30) <= 1.0 / 30.0 + 1e-9
     assert every_frame is None or every_frame < own - 1.0 / 30.0
