@@ -116,3 +116,24 @@ def test_stabilised_frame_is_the_camera_jpeg_under_the_compensation(tmp_path: Pa
         assert np.allclose(shift, [dx[index][0], dy[index][0], 0.0], atol=1e-4)
         moved += bool(np.abs(shift[:2]).max() > 0.5)
     assert moved >= 5  # the drive shakes: the frames do move
+
+
+def test_resize_clips_writes_the_clip_at_another_size(tmp_path) -> None:
+    """scripts/resize_clips.py (the README's check of seed 000 on the real clips at twice the
+    size): every frame, at the scale asked, under the clip's own name, at its own rate."""
+    import cv2
+    import numpy as np
+
+    from scripts.resize_clips import resize_clip
+
+    source = tmp_path / "clip.mp4"
+    writer = cv2.VideoWriter(str(source), cv2.VideoWriter_fourcc(*"mp4v"), 25.0, (64, 48))
+    for i in range(5):
+        writer.write(np.full((48, 64, 3), 40 * i, np.uint8))
+    writer.release()
+    target = tmp_path / "out.mp4"
+    assert resize_clip(source, target, 2.0) == 5
+    capture = cv2.VideoCapture(str(target))
+    assert capture.get(cv2.CAP_PROP_FPS) == 25.0
+    ok, frame = capture.read()
+    assert ok and frame.shape == (96, 128, 3)
