@@ -186,7 +186,7 @@ class RoadSpeedFilter:
             since = time_s - self._agreed[-1][0]
             if abs(speed_mps - self._speed) <= self.gate_mps + self.max_accel_mps2 * since:
                 self._agreed.append((time_s, speed_mps))
-        elif self._speed is None or not self._agreed:
+        else:
             # The start, or no reading agreed for a whole window: start from the window's median.
             start = float(np.median([v for _, v in self._readings]))
             self._agreed.extend(r for r in self._readings if abs(r[1] - start) <= self.gate_mps)

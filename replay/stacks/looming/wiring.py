@@ -123,6 +123,8 @@ def _foreground(params: ForegroundParams, earlier: dict[str, Any]) -> StageRunne
     speed_filter = RoadSpeedFilter(params.speed_window_s) if params.speed_window_s > 0 else None
     last_compensation: list[tuple[float, float]] = []
     prevailing = PrevailingWeather()
+    # Each kept frame equalised once (as this frame, and again as the earlier one 0.2 s on).
+    equalized_by_time: dict[float, np.ndarray] = {}
 
     def run(ctx: FrameContext) -> Foreground:
         # Every recording has a camera, calibrated or estimated (its horizon row is what counts).
@@ -147,12 +149,13 @@ def _foreground(params: ForegroundParams, earlier: dict[str, Any]) -> StageRunne
             recent.clear()
         if stabilized is not None and stabilized.reset and last_compensation and compensation is not None:
             # M went back to 0 (T1): this frame jumped by the whole offset against the kept ones.
-            # Moved by the same jump, they are differenced like with like (before, a quarter of
-            # the frame became foreground for the 0.2 s after each reset).
+            # Moved by the same jump, they are differenced like with like (before, on the shaky
+            # drive with T1 = 4 px, 0.043 of the frame was foreground in the 0.2 s after a reset).
             jump = (compensation[0] - last_compensation[0][0], compensation[1] - last_compensation[0][1])
             moved = [(t, *_moved(g, v, jump), adv) for t, g, v, adv in recent]
             recent.clear()
             recent.extend(moved)
+            equalized_by_time.clear()
         if compensation is not None:
             last_compensation[:] = [compensation]
         q = 0.0
@@ -187,8 +190,16 @@ def _foreground(params: ForegroundParams, earlier: dict[str, Any]) -> StageRunne
         )
         current = gray
         if equalized:
-            before = equalize_contrast(before, params.equalize_clip_limit, params.equalize_tiles)
-            current = equalize_contrast(gray, params.equalize_clip_limit, params.equalize_tiles)
+            for time_key in [t for t in equalized_by_time if t < before_time]:
+                del equalized_by_time[time_key]
+            for time_key, frame in ((before_time, before), (now, gray)):
+                if time_key not in equalized_by_time:
+                    equalized_by_time[time_key] = equalize_contrast(
+                        frame, params.equalize_clip_limit, params.equalize_tiles
+                    )
+            before, current = equalized_by_time[before_time], equalized_by_time[now]
+        else:
+            equalized_by_time.clear()
         if not params.road_plane or camera is None or len(recent) < 2:
             found = extract_foreground(before, current, chosen, valid=both)
         else:
