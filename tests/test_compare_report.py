@@ -281,6 +281,10 @@ def test_eval_on_real_clips_prints_the_per_clip_table(tmp_path: Path) -> None:
     safe = {r["variant"]: r for r in rows if r["recording"] == "nc07"}
     assert all(r["collision_frame"] == 95 for r in crash.values())
     assert all("false_alarms" in r for r in safe.values())
+    # nc07's oncoming van passes beside the camera on a curve: in the straight-ahead corridor of
+    # the uncalibrated camera, but its box expands about a point beside itself (path_centre).
+    assert safe["improved"]["false_alarms"] == 0
+    assert crash["improved"]["in_time"] == 1
 
 
 def test_seed001_run_marks_false_and_missed_detections(tmp_path: Path) -> None:

@@ -8,7 +8,7 @@ import numpy as np
 import pytest
 
 from replay.synth import make_scenario, synthesize
-from stages.looming.road import RoadSpeedFilter, compensate_road, estimate_advance
+from stages.looming.road import RoadSpeedFilter, compensate_road, estimate_advance, estimate_road_motion
 
 
 def grey_frames(name: str, seed: int, n_frames: int) -> tuple[list[np.ndarray], object]:
@@ -64,6 +64,55 @@ def test_the_road_cancels_and_the_lead_car_remains() -> None:
     assert compensated[off_car].mean() < 0.1 * plain[off_car].mean()
     under_car = compensated[y1 - 2 : y1 + 6, x0:x1]
     assert under_car.mean() > 0.2
+
+
+@pytest.mark.parametrize(("curvature", "camera_height"), [(1 / 250, 1.2), (-1 / 150, 1.7)])
+def test_on_a_curve_the_turn_is_found_and_the_road_cancels(curvature: float, camera_height: float) -> None:
+    """On curves both ways, the camera at 1.2 and 1.7 m: the turn between consecutive frames is
+    the true yaw rate (speed times curvature) within 10 % on most frames, and with it the road
+    off the vehicles leaves under half what the straight warp leaves, 0.2 s apart (the markings
+    no longer slide sideways into the foreground)."""
+    from dataclasses import replace
+
+    base = make_scenario("curved", seed=3, n_frames=40)
+    camera = replace(base.camera, mounting_height_m=camera_height)
+    scenario = replace(base, curvature=curvature, camera=camera)
+    frames = list(synthesize(scenario))
+    grey = [cv2.cvtColor(f.image, cv2.COLOR_BGR2GRAY) for f in frames]
+    metres_per_q = camera.fy * camera.mounting_height_m
+    q_max, u_max = 50.0 / scenario.fps / metres_per_q, 0.5 / scenario.fps * camera.fx
+    motion = [
+        estimate_road_motion(
+            grey[i - 1], grey[i], camera.horizon_row(), camera.cx, q_max, u_max, focal=camera.fx
+        )
+        for i in range(1, 40)
+    ]
+    true_yaw = scenario.ego_speed_mps * curvature
+    yaw = np.array([u for _, u in motion]) / camera.fx * scenario.fps
+    print(f"curvature {curvature:.4f}: yaw rate median {np.median(yaw):.4f} rad/s, true {true_yaw:.4f}")
+    assert np.mean(np.abs(yaw / true_yaw - 1.0) <= 0.1) >= 0.8
+    now, before = 36, 30
+    advance = sum(q for q, _ in motion[before:now])
+    turn = sum(u for _, u in motion[before:now])
+    horizon = camera.horizon_row()
+    turned = compensate_road(
+        grey[before], grey[now], horizon, camera.cx, advance, shift=turn, focal=camera.fx
+    )
+    straight = compensate_road(grey[before], grey[now], horizon, camera.cx, advance)
+    off_cars = turned.valid & straight.valid
+    for o in frames[now].ground_truth.objects:
+        if o.visible:
+            x0, _, x1, _ = (int(v) for v in o.box_xyxy)
+            off_cars[:, max(0, x0 - 10) : x1 + 10] = False
+    kernel = np.ones((3, 3), np.uint8)
+    left = {
+        name: (cv2.erode((cv2.absdiff(road.warped, grey[now]) > 25).astype(np.uint8), kernel) > 0)[
+            off_cars
+        ].mean()
+        for name, road in (("turned", turned), ("straight", straight))
+    }
+    print(f"road pixels left: straight warp {left['straight']:.4f}, with the turn {left['turned']:.4f}")
+    assert left["turned"] < 0.5 * left["straight"]
 
 
 def test_the_speed_filter_ignores_failed_searches_follows_braking_and_recovers() -> None:

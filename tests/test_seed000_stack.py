@@ -246,6 +246,42 @@ def test_improved_stays_silent_on_safe_drives(scenario: str, seed: int) -> None:
     assert warned == [], f"false alarm frames {warned}"
 
 
+CURVES = [
+    (0, None, DEFAULT_CONFIG),
+    (1, None, DEFAULT_CONFIG),
+    (3, -1 / 200, DEFAULT_CONFIG),
+    (2, None, OTHER_CONFIGS[2]),
+]
+
+
+@pytest.mark.parametrize(
+    ("seed", "curvature", "config"), CURVES, ids=["right", "right-seed1", "left", "right-camera1.7m"]
+)
+def test_improved_stays_silent_on_curves(seed: int, curvature: float | None, config: tuple) -> None:
+    """On a curve the camera turns and the road's markings slide sideways; the road-plane warp
+    turns with it (``max_yaw_rate_rps``, stages/looming/road.py). Before, these drives warned on
+    88-134 of their 150 frames: the rendered curves of 220-280 m radius at 18 m/s, a left one of
+    200 m, and the camera at 1.7 m (held out: found on seeds 0-2 at 1.2 m)."""
+    from dataclasses import replace
+
+    scenario = configured("curved", seed, config, n_frames=150)
+    if curvature is not None:
+        scenario = replace(scenario, curvature=curvature)
+    run = warning_run(scenario, "improved")
+    assert run["collision"] is None
+    assert run["warned"] == [], f"false alarm frames {run['warned']}"
+
+
+@pytest.mark.parametrize(("seed", "curvature"), [(1, 1 / 250), (2, -1 / 250)], ids=["right", "left"])
+def test_improved_warns_early_on_a_curve(seed: int, curvature: float) -> None:
+    """An approach on a 250 m curve either way: the first warning at a true TTC of 1.5-3.5 s, as on
+    the straight (2.27 and 2.41 s; without the turn 2.70 and 3.08 s, from the road's markings)."""
+    from dataclasses import replace
+
+    run = warning_run(replace(configured("approach", seed, DEFAULT_CONFIG), curvature=curvature), "improved")
+    assert_early_warning(run, f"approach seed {seed} on a curve of {curvature:.4f} 1/m")
+
+
 @pytest.mark.parametrize(
     ("seed", "config"), [(4, DEFAULT_CONFIG), (1, OTHER_CONFIGS[1])], ids=["seed4", "seed1-60fps"]
 )

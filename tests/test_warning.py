@@ -6,7 +6,7 @@ import numpy as np
 import pytest
 
 from stages.looming.tracking import Track, edge_cues, expansion_rate
-from stages.looming.warning import CollisionWarner, CollisionWarningParams, target_potential
+from stages.looming.warning import CollisionWarner, CollisionWarningParams, impact_column, target_potential
 
 WIDTH = 640
 HORIZON = 160.0
@@ -206,6 +206,64 @@ def test_scale_free_motion_rule_warns_by_ttc_at_any_rate_and_height(fps: float, 
             assert 2.3 <= ttc <= 3.0, ttc
         else:
             assert first is None
+
+
+def _first_warning_distance(
+    params: CollisionWarningParams, box_at, speed: float, start: float
+) -> float | None:
+    """The true distance at the first warning of a target whose box is ``box_at(distance)``,
+    closing at ``speed`` m/s from ``start`` m, 30 fps; None if it never warns."""
+    w = CollisionWarner(params, HORIZON, WIDTH, camera_height_m=1.2)
+    fps = 30.0
+    for i in range(int((start - 4.0) / speed * fps)):
+        times = np.arange(i + 1) / fps
+        target = timed_track(1, lambda t: box_at(start - speed * t), times[-int(fps) :])
+        if w.update((target,), {}, ffi=0.0, T_ffi=10.0, time_s=times[-1]).level == 2:
+            return start - speed * times[-1]
+    return None
+
+
+def test_a_vehicle_passing_beside_the_camera_is_not_in_path_wherever_the_camera_points() -> None:
+    """An oncoming car 2.9 m to the left (its near side 1.1 m clear of a 1.8 m wide ego vehicle),
+    closing at 25 m/s, seen by a camera turned 4 degrees off the line of travel (an uncalibrated
+    dashcam, or the road curving): every point is 40 px right of where a straight camera sees it,
+    so the car's box enters the straight-ahead corridor and the image-centred test warns. Its box
+    expands about the column of the line of travel, beside itself (``impact_column``): the point
+    at which it passes the camera is 1.4 m to the left of it at any distance, and with the
+    corridor centred there too (``path_centre = "both"``) it never warns. A car ahead in the ego
+    lane, the camera straight, warns at the same distance with either."""
+    params = CollisionWarningParams(
+        gate="ground",
+        expansion_min=1 / 3,
+        contact_check=True,
+        path_half_width_m=1.0,
+        T_seconds=0.2,
+        min_age_s=0.33,
+        significance=2.0,
+    )
+    turned = 554.0 * np.tan(np.radians(4.0))
+
+    def oncoming(distance: float) -> tuple[float, ...]:
+        x0, y0, x1, y1 = car_box(distance, -2.9)
+        return (x0 + turned, y0, x1 + turned, y1)
+
+    assert _first_warning_distance(params, oncoming, 25.0, 60.0) is not None
+    both = CollisionWarningParams(**{**params.__dict__, "path_centre": "both"})
+    assert _first_warning_distance(both, oncoming, 25.0, 60.0) is None
+    # Where the car's near side passes the camera: (Z / f)(x - x0), at 20 m.
+    w = CollisionWarner(both, HORIZON, WIDTH, camera_height_m=1.2)
+    times = np.arange(10) / 30.0
+    target = timed_track(1, lambda t: oncoming(20.0 - 25.0 * (t - times[-1])), times)
+    impact = impact_column(target, 10)
+    assert impact == pytest.approx(WIDTH / 2 + turned, abs=0.5)
+    near_side_m = (target.box[2] - impact) * 20.0 / 554.0
+    assert near_side_m == pytest.approx(-(2.9 - 1.8 / 2), abs=0.05)
+    assert w._towards(target, 10) is False
+    ahead = lambda d: car_box(d, 0.0)  # noqa: E731
+    assert _first_warning_distance(both, ahead, 10.0, 40.0) == _first_warning_distance(
+        params, ahead, 10.0, 40.0
+    )
+    assert _first_warning_distance(both, ahead, 10.0, 40.0) is not None
 
 
 def test_field_rule_is_the_networks_output_alone() -> None:

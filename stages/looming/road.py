@@ -19,7 +19,22 @@ its ground contact, exactly as wide as the vehicle, whose top is its ground cont
 Only q, the advance over the camera height and focal length, is estimated (a 1-D search of the
 mean absolute difference on a half-size image), so neither the speed nor f nor h need be
 known: the camera's horizon row and principal point fix the warp, f and h only bound the search
-(``max_speed_mps``). Rows above the horizon (plus ``margin_rows``) are left out: the warp is not
+(``max_speed_mps``).
+
+On a curve the camera also turns. Driving d metres along an arc while turning by phi to the
+right, the camera was d behind and d phi / 2 to the right, facing phi further left, so a road
+point at a = (x - c_x) / f, y - y_h now was at
+
+    x0 - c_x = f (a + phi + phi q (y - y_h) / 2) / D,   y0 - y_h = (y - y_h) / D,
+    D = 1 + q (y - y_h) - phi a
+
+(``turned_point``; phi = 0 is the straight warp above). Uncancelled, the turn slides the road's
+markings sideways by ~f phi per frame, 1.4 px at 640 px wide on the rendered 250 m curve at
+18 m/s, and they grew into warnings (``estimate_road_motion`` finds phi too). The first-order
+form, a plain shift f phi added to x0, left the markings of the same curve seen from 1.7 m in
+the foreground (its yaw rate read 0.04-0.115 rad/s from frame to frame, against 0.072).
+
+Rows above the horizon (plus ``margin_rows``) are left out: the warp is not
 defined there, and a vehicle's ground contact is always below it.
 """
 
@@ -41,18 +56,48 @@ class RoadCompensation:
     q: float  # advance over f h, 1/px (see the module docstring)
 
 
+def turned_point(
+    along: np.ndarray, below: np.ndarray, q: float | np.ndarray, u: float | np.ndarray, focal: float
+) -> tuple[np.ndarray, np.ndarray]:
+    """Where a road point at (x - c_x, y - y_h) = (``along``, ``below``) px was in the earlier
+    frame, as the same offsets, the camera having driven q f h metres along an arc and turned by
+    phi = u / f to the right since (module docstring). Arrays broadcast."""
+    a = along / np.float32(focal)
+    phi = u / np.float32(focal)
+    advance = q * below  # d / Z
+    denominator = 1.0 + advance - phi * a
+    return focal * (a + phi + 0.5 * phi * advance) / denominator, below / denominator
+
+
 def road_maps(
-    shape: tuple[int, int], horizon_row: float, cx: float, q: float, scale: int = 1
+    shape: tuple[int, int],
+    horizon_row: float,
+    cx: float,
+    q: float,
+    scale: int = 1,
+    shift: float = 0.0,
+    focal: float | None = None,
 ) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
     """cv2.remap maps (x, y of the earlier frame per current pixel) and the valid area, for an image
-    of ``shape`` that is the full frame downsampled by ``scale``. The warp's scale s depends on the
-    row alone, so the maps are outer products of a row and a column vector."""
+    of ``shape`` that is the full frame downsampled by ``scale``. Driving straight (``shift`` 0)
+    the warp's scale s depends on the row alone, so the maps are outer products of a row and a
+    column vector; a turn (``shift`` = f phi px, needs ``focal``) is the full ``turned_point``."""
     height, width = shape
     offset = (scale - 1) / 2.0  # pixel centres of a downsampled image in full-frame pixels
     ys = np.arange(height, dtype=np.float32) * scale + offset
     xs = np.arange(width, dtype=np.float32) * scale + offset
     below = ys - np.float32(horizon_row)
     valid_rows = below > 0
+    if shift and focal:
+        b = np.maximum(below, 0.0)[:, None]
+        x_off, y_off = turned_point(
+            (xs - np.float32(cx))[None, :], b, np.float32(q), np.float32(shift), focal
+        )
+        y_off = np.where(valid_rows[:, None], y_off, below[:, None])
+        map_x = (cx + x_off - offset) / scale
+        map_y = (horizon_row + y_off - offset) / scale
+        valid = np.broadcast_to(valid_rows[:, None], (height, width)).copy()
+        return map_x.astype(np.float32), np.ascontiguousarray(map_y, dtype=np.float32), valid
     s = np.where(valid_rows, 1.0 / (1.0 + q * np.maximum(below, 0.0)), 1.0).astype(np.float32)
     map_x = ((cx + (xs[None, :] - cx) * s[:, None]) - offset) / scale
     map_y = np.broadcast_to((((horizon_row + below * s) - offset) / scale)[:, None], (height, width))
@@ -63,6 +108,21 @@ def road_maps(
 def estimate_advance(
     previous: np.ndarray, current: np.ndarray, horizon_row: float, cx: float, q_max: float, steps: int = 24
 ) -> float:
+    """q alone (the camera driving straight): ``estimate_road_motion`` with no yaw."""
+    return estimate_road_motion(previous, current, horizon_row, cx, q_max, 0.0, steps)[0]
+
+
+def estimate_road_motion(
+    previous: np.ndarray,
+    current: np.ndarray,
+    horizon_row: float,
+    cx: float,
+    q_max: float,
+    u_max: float,
+    steps: int = 24,
+    u_steps: int = 8,
+    focal: float | None = None,
+) -> tuple[float, float]:
     """q in [-q_max, q_max] that best cancels the road between two consecutive grey frames
     (coarse grid, then fine); negative when the camera moves away from what it sees (a rear
     camera). Consecutive frames, because over longer spans the road moves so far that its
@@ -72,6 +132,11 @@ def estimate_advance(
     road in view (the top fifth of the gradient magnitude there): there the road moves most, a
     vehicle covers it only when very close, and on a foggy or plain road most pixels are flat and
     agree for any q. Pixels the warp takes from outside the earlier frame do not count.
+
+    With ``u_max`` > 0 (and ``focal``, f in px) the camera may also turn (a curve): a yaw of phi
+    moves every pixel by ~f phi, and (q, u = f phi) are found in turn: q on its coarse grid at
+    u = 0, u in [-u_max, u_max] at that q, then each fine at the other's best (``turned_point``
+    is the warp). Returns (q, u); u > 0 when the camera turned right.
     """
     k = _SEARCH_DOWNSAMPLE
     size = (max(1, current.shape[1] // k), max(1, current.shape[0] // k))
@@ -80,7 +145,7 @@ def estimate_advance(
     first_row = int(np.ceil((horizon_row + 0.5 * (current.shape[0] - horizon_row)) / k))
     region = small_cur[first_row:]
     if region.size == 0 or q_max <= 0 or not np.any(region != small_prev[first_row:]):
-        return 0.0
+        return 0.0, 0.0
     gradient = np.abs(cv2.Sobel(region, cv2.CV_32F, 1, 0)) + np.abs(cv2.Sobel(region, cv2.CV_32F, 0, 1))
     textured = gradient >= np.quantile(gradient, 0.8)
     # Rows that do not change between the frames are not road: the bonnet, the dashboard, a
@@ -96,42 +161,50 @@ def estimate_advance(
     below = ((rows + first_row) * k + offset - horizon_row).astype(np.float32)  # > 0: under the horizon
     along = (cols * k + offset - cx).astype(np.float32)
     values = region[rows, cols]
-    # A sample lies inside the earlier frame for the scales s in [s_low, s_high] (per point):
-    # 0 <= (h + below s - offset) / k <= height - 1, and the same for x with ``along``.
-    with np.errstate(divide="ignore"):
-        y_high = ((height - 1) * k + offset - horizon_row) / below
-        y_low = (offset - horizon_row) / below
-        x_a = (offset - cx) / along
-        x_b = ((width - 1) * k + offset - cx) / along
-    x_low = np.where(along > 0, x_a, np.where(along < 0, x_b, -np.inf))
-    x_high = np.where(along > 0, x_b, np.where(along < 0, x_a, np.inf))
-    s_low = np.maximum(y_low, x_low).astype(np.float32)
-    s_high = np.minimum(y_high, x_high).astype(np.float32)
 
-    def costs(qs: np.ndarray) -> np.ndarray:
-        """Mean absolute difference over the textured samples, for each q."""
-        s = 1.0 / (1.0 + qs.astype(np.float32)[:, None] * below[None, :])
-        map_x = along * s
-        map_x += np.float32(cx - offset)
-        map_x *= np.float32(1.0 / k)
-        map_y = below * s
-        map_y += np.float32(horizon_row - offset)
-        map_y *= np.float32(1.0 / k)
+    def costs(qs: np.ndarray, us: np.ndarray) -> np.ndarray:
+        """Mean absolute difference over the textured samples, for each (q, u) pair."""
+        q32 = qs.astype(np.float32)[:, None]
+        if focal and np.any(us):
+            x_off, y_off = turned_point(
+                along[None, :], below[None, :], q32, us.astype(np.float32)[:, None], focal
+            )
+            map_x = (x_off + np.float32(cx - offset)) * np.float32(1.0 / k)
+            map_y = (y_off + np.float32(horizon_row - offset)) * np.float32(1.0 / k)
+            map_x, map_y = map_x.astype(np.float32), map_y.astype(np.float32)
+        else:
+            s = 1.0 / (1.0 + q32 * below[None, :])
+            map_x = along * s
+            map_x += np.float32(cx - offset)
+            map_x *= np.float32(1.0 / k)
+            map_y = below * s
+            map_y += np.float32(horizon_row - offset)
+            map_y *= np.float32(1.0 / k)
         warped = cv2.remap(small_prev, map_x, map_y, cv2.INTER_LINEAR, borderMode=cv2.BORDER_REPLICATE)
-        inside = (s >= s_low) & (s <= s_high)
+        inside = (map_x >= 0) & (map_x <= width - 1) & (map_y >= 0) & (map_y <= height - 1)
         error = np.abs(warped - values)
         error *= inside
         count = np.count_nonzero(inside, axis=1)
-        enough = count >= 0.25 * s.shape[1]
+        enough = count >= 0.25 * map_x.shape[1]
         return np.where(enough, error.sum(axis=1) / np.maximum(count, 1), np.inf)
 
     # Coarse grid, then fine. (Sampling a quarter or half of the points for the coarse grid
     # changed q on 11 and 5 of 174 frame pairs, by up to half the range: not done.)
     grid = np.linspace(-q_max, q_max, 2 * steps + 1)
-    best = grid[int(np.argmin(costs(grid)))]
+    best_q = float(grid[int(np.argmin(costs(grid, np.zeros_like(grid))))])
     step = grid[1] - grid[0]
-    fine = np.linspace(best - step, best + step, 9)
-    return float(fine[int(np.argmin(costs(fine)))])
+    best_u = 0.0
+    if u_max > 0 and focal:
+        shifts = np.linspace(-u_max, u_max, 2 * u_steps + 1)
+        best_u = float(shifts[int(np.argmin(costs(np.full_like(shifts, best_q), shifts)))])
+    fine = np.linspace(best_q - step, best_q + step, 9)
+    best_q = float(fine[int(np.argmin(costs(fine, np.full_like(fine, best_u))))])
+    if u_max > 0 and focal:
+        u_step = shifts[1] - shifts[0]
+        # 17 points: a step of 0.14 px at 640 px and 30 fps, 0.008 rad/s of yaw rate.
+        fine_u = np.linspace(best_u - u_step, best_u + u_step, 17)
+        best_u = float(fine_u[int(np.argmin(costs(np.full_like(fine_u, best_q), fine_u)))])
+    return best_q, best_u
 
 
 def compensate_road(
@@ -141,9 +214,12 @@ def compensate_road(
     cx: float,
     q: float,
     margin_rows: float = 0.0,
+    shift: float = 0.0,
+    focal: float | None = None,
 ) -> RoadCompensation:
-    """Warp ``previous`` onto ``current`` by the road plane's advance q between them."""
-    map_x, map_y, valid = road_maps(current.shape, horizon_row, cx, q)
+    """Warp ``previous`` onto ``current`` by the road plane's advance q between them, and the
+    turn of the camera by ``shift`` / ``focal`` rad to the right (``turned_point``)."""
+    map_x, map_y, valid = road_maps(current.shape, horizon_row, cx, q, shift=shift, focal=focal)
     warped = cv2.remap(previous, map_x, map_y, cv2.INTER_LINEAR, borderMode=cv2.BORDER_REPLICATE)
     rows = np.arange(current.shape[0])[:, None]
     valid &= (rows > horizon_row + margin_rows) & (map_y >= 0) & (map_y <= current.shape[0] - 1)

@@ -94,6 +94,10 @@ class ForegroundParams:
     # The road's advance from the camera's speed over this many seconds (ours; 0 = each frame's
     # own search): the median of the per-frame speeds (``stages.looming.road.RoadSpeedFilter``).
     speed_window_s: float = 0.0
+    # The camera may turn between the frames, up to this yaw rate (ours; 0 = it drives straight):
+    # on a curve the road's markings slide sideways by f phi per frame, which the advance alone
+    # does not cancel (``stages.looming.road.estimate_road_motion``).
+    max_yaw_rate_rps: float = 0.0
     # Frames wider than this are differenced shrunk to this width (ours, issue 12; 0 = as given).
     # The boxes come back in the frame's pixels, the mask stays at the working size. A 1280 px
     # frame costs a quarter of the pixels, and reference_width = working_width judges it exactly
@@ -121,6 +125,8 @@ class ForegroundParams:
             raise ValueError(f"kernel sizes must be >= 0, got {self.erode_size}, {self.dilate_size}")
         if self.min_area < 0:
             raise ValueError(f"min_area must be >= 0, got {self.min_area}")
+        if self.max_yaw_rate_rps < 0:
+            raise ValueError(f"max_yaw_rate_rps must be >= 0, got {self.max_yaw_rate_rps}")
         if self.working_width < 0:
             raise ValueError(f"working_width must be >= 0 (0 = the frame's own), got {self.working_width}")
         from stages.looming.weather import LABELS
@@ -152,6 +158,8 @@ class Foreground:
     areas: np.ndarray  # (n,) int64, pixel count of each component (not its box area)
     # With road-plane compensation: the camera's speed the road's advance implies (m/s).
     road_speed_mps: float | None = None
+    # And the camera's yaw rate the road's sideways shift implies (rad/s, > 0 turning right).
+    road_yaw_rate_rps: float | None = None
     # Frame pixels per pixel of ``difference`` and ``mask``, x and y (> 1 when found at a working
     # width; ``boxes`` and ``areas`` are in frame pixels either way).
     scale: tuple[float, float] = (1.0, 1.0)

@@ -65,6 +65,17 @@ per-second and metric forms of the thresholds):
 - in-path (``path_half_width_m``, ``improved``): the box must overlap the ego vehicle's corridor at
   the road distance of its bottom row, in place of the direction ratio, which the boxes of road
   markings and of cars in the next lane pass as readily as a car ahead.
+- impact point (``path_centre``, ``improved``: "both"): the corridor is centred on the camera's
+  line of travel, the image's centre column, which an uncalibrated camera or a curving road puts
+  elsewhere. A target point at column x passes the camera's plane at X = (Z / f)(x - x0), where
+  x0 is the column the box expands about (``impact_column``), so the corridor centred on x0 asks
+  whether the target itself will reach the ego vehicle. Both must hold: x0 comes from the
+  edges' rates, which a fragment joining one side of a box moves as far as looming does (centred
+  on x0 alone, two real crash clips alarmed seconds early on boxes in the next lane). Chosen on
+  the real nc07 clip, whose oncoming van on a curve warned for 37 frames with the image centre
+  alone (the van's box expands about a column 35 px right of the image centre: it passes 1.4 m
+  to the left of the camera); no other real clip changed, and no rendered drive
+  (tests/test_warning.py shows the geometry with a camera turned 4 degrees).
 - closing (``contact_check``, ``improved``): the bottom row's distance from the horizon must grow at
   ``expansion_min`` too (d ln(bottom - horizon) / dt = 1 / TTC on a flat road), so a box whose
   width jumps when a fragment joins it does not count as closing.
@@ -132,6 +143,10 @@ class CollisionWarningParams:
     # vehicle's corridor, this many metres either side of the camera, at the road distance of its
     # ground contact. Needs the horizon and the camera height.
     path_half_width_m: float = 0.0
+    # Where the corridor is centred (ours, module docstring): "image", the camera's line of travel
+    # (the image's centre column); "impact", the column the target's box expands about, from which
+    # its edges come to the camera's plane at (Z / f)(x - x0); "both", in both corridors.
+    path_centre: str = "image"
     # Closing test (ours): the box bottom's own rate, d ln(bottom - horizon) / dt, must also
     # exceed expansion_min, so the box's width and its distance agree that it closes. For a box
     # standing on the road the rate is 1 / TTC; the band road-plane compensation leaves under a
@@ -150,6 +165,8 @@ class CollisionWarningParams:
             raise ValueError(f"rules must be some of 'field', 'network', 'motion', got {self.rules}")
         if self.gate not in ("horizon", "ground", "none"):
             raise ValueError(f"gate must be 'horizon', 'ground' or 'none', got {self.gate!r}")
+        if self.path_centre not in ("image", "impact", "both"):
+            raise ValueError(f"path_centre must be 'image', 'impact' or 'both', got {self.path_centre!r}")
         if self.sigma_A_rule not in ("ffi", "adaptive"):
             raise ValueError(f"sigma_A_rule must be 'ffi' or 'adaptive', got {self.sigma_A_rule!r}")
         if min(self.T_seconds, self.min_age_s, self.expansion_min, self.reference_width, self.hold_s) < 0:
@@ -200,6 +217,27 @@ def _iou(a: tuple[float, float, float, float], b: tuple[float, float, float, flo
     inter = max(0.0, min(a[2], b[2]) - max(a[0], b[0])) * max(0.0, min(a[3], b[3]) - max(a[1], b[1]))
     union = (a[2] - a[0]) * (a[3] - a[1]) + (b[2] - b[0]) * (b[3] - b[1]) - inter
     return inter / union if union > 0 else 0.0
+
+
+def impact_column(track: Track, observations: int) -> float | None:
+    """The image column a growing box expands about, from its edges' least-squares rates over the
+    last ``observations``: x0 = x_l - v_l (x_r - x_l) / (v_r - v_l). A target point at column x
+    moves at (f V_x + x V_z) / Z, still at x0 = -f V_x / V_z, so it reaches the camera's plane
+    (Z = 0) at X = (Z / f)(x - x0): the box's columns less x0 are where it will pass the camera.
+    None while the box does not grow."""
+    frames = np.asarray(track.frames[-observations:], dtype=np.float64)
+    if len(frames) < 3 or np.ptp(frames) == 0:
+        return None
+    half = track.sizes[-observations:, 0] / 2
+    centres = track.history[-observations:, 0]
+    t = frames - frames.mean()
+    denominator = float(np.dot(t, t))
+    left_rate = float(np.dot(t, centres - half)) / denominator
+    right_rate = float(np.dot(t, centres + half)) / denominator
+    if right_rate - left_rate <= 0:
+        return None
+    left, right = track.box[0], track.box[2]
+    return left - left_rate * (right - left) / (right_rate - left_rate)
 
 
 def target_potential(
@@ -324,15 +362,22 @@ class CollisionWarner:
             return track.expansion_rate > self.params.expansion_min
         return track.slope > self.params.slope_min
 
-    def _towards(self, track: Track) -> bool:
+    def _towards(self, track: Track, min_age: int = 0) -> bool:
         """Fig. 6's direction test, or the corridor test when path_half_width_m is set."""
         p = self.params
         if p.path_half_width_m <= 0 or self.horizon_row is None or not self.camera_height_m:
             return abs(track.direction) > p.direction_min
         px_per_m = max(track.box[3] - self.horizon_row, 0.0) / self.camera_height_m
-        centre = self.image_width / 2 if self.image_width else (track.box[0] + track.box[2]) / 2
         half = p.path_half_width_m * px_per_m
-        return track.box[0] < centre + half and track.box[2] > centre - half
+        centres = []
+        if p.path_centre in ("image", "both"):
+            centres.append(self.image_width / 2 if self.image_width else (track.box[0] + track.box[2]) / 2)
+        if p.path_centre in ("impact", "both"):
+            impact = impact_column(track, min_age or p.min_age)
+            if impact is None:
+                return False
+            centres.append(impact)
+        return all(track.box[0] < centre + half and track.box[2] > centre - half for centre in centres)
 
     def _closing(self, track: Track, min_age: int) -> bool:
         """The box bottom's rate d ln(bottom - horizon)/dt over the last ``min_age`` observations."""
@@ -384,7 +429,7 @@ class CollisionWarner:
             output = behaviour.get(track.track_id, 0.5)
             reason = None
             in_gate = track.missed == 0 and self._in_gate(track)
-            in_path = in_gate and self._towards(track)
+            in_path = in_gate and self._towards(track, min_age)
             if in_gate:
                 if "network" in p.rules and output > sigma_a:
                     reason = "network"

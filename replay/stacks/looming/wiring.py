@@ -17,7 +17,7 @@ from replay.stacks.base import FrameContext, StageDef, StageRunner
 from stages.camera import CameraModel
 from stages.looming.lgmd import LGMD, LGMDParams
 from stages.looming.motion import GlobalMotion, GlobalMotionEstimator, GlobalMotionParams
-from stages.looming.road import RoadSpeedFilter, compensate_road, estimate_advance
+from stages.looming.road import RoadSpeedFilter, compensate_road, estimate_road_motion
 from stages.looming.stabilization import StabilizationParams, Stabilized, Stabilizer, shift_image
 from stages.looming.targets import (
     Foreground,
@@ -116,9 +116,10 @@ def time_s(ctx: FrameContext) -> float:
 
 
 def _foreground(params: ForegroundParams, earlier: dict[str, Any]) -> StageRunner:
-    # Recent frames (time, grey, valid area, road advance q from the frame before): the one
-    # ``baseline_s`` back is differenced, and with road_plane the advances since it add up.
-    recent: deque[tuple[float, np.ndarray, np.ndarray | None, float]] = deque()
+    # Recent frames (time, grey, valid area, road advance q and turn shift u from the frame
+    # before): the one ``baseline_s`` back is differenced, and with road_plane the advances and
+    # shifts since it add up.
+    recent: deque[tuple[float, np.ndarray, np.ndarray | None, float, float]] = deque()
     scaled: dict[int, ForegroundParams] = {}
     speed_filter = RoadSpeedFilter(params.speed_window_s) if params.speed_window_s > 0 else None
     last_compensation: list[tuple[float, float]] = []
@@ -152,31 +153,38 @@ def _foreground(params: ForegroundParams, earlier: dict[str, Any]) -> StageRunne
             # Moved by the same jump, they are differenced like with like (before, on the shaky
             # drive with T1 = 4 px, 0.043 of the frame was foreground in the 0.2 s after a reset).
             jump = (compensation[0] - last_compensation[0][0], compensation[1] - last_compensation[0][1])
-            moved = [(t, *_moved(g, v, jump), adv) for t, g, v, adv in recent]
+            moved = [(t, *_moved(g, v, jump), adv, turn) for t, g, v, adv, turn in recent]
             recent.clear()
             recent.extend(moved)
             equalized_by_time.clear()
         if compensation is not None:
             last_compensation[:] = [compensation]
-        q = 0.0
+        q = u = 0.0
         if params.road_plane and camera is not None and recent:
             last_time, last_gray = recent[-1][0], recent[-1][1]
             # q is the advance over f h: speed * interval / (f h).
-            per_mps = max(now - last_time, 1e-3) / (camera.fy * camera.mounting_height_m)
-            q = estimate_advance(
-                last_gray, gray, camera.horizon_row(), camera.cx, params.max_speed_mps * per_mps
+            interval = max(now - last_time, 1e-3)
+            per_mps = interval / (camera.fy * camera.mounting_height_m)
+            q, u = estimate_road_motion(
+                last_gray,
+                gray,
+                camera.horizon_row(),
+                camera.cx,
+                params.max_speed_mps * per_mps,
+                params.max_yaw_rate_rps * interval * camera.fx,
+                focal=camera.fx,
             )
             # A repeated frame (10 fps footage in a 30 fps file) has moved by nothing: it neither
             # advances the road nor says anything of the speed.
             if speed_filter is not None and not np.array_equal(last_gray, gray):
                 q = speed_filter.update(now, q / per_mps) * per_mps
-        recent.append((now, gray, valid, q))
+        recent.append((now, gray, valid, q, u))
         # Keep frames back to the baseline; difference against the newest at least that old (or
         # the oldest kept, early in a drive), and always against an earlier frame than this one.
         while len(recent) > 2 and recent[1][0] <= now - max(params.baseline_s, 1e-9):
             recent.popleft()
         if len(recent) > 1:
-            before_time, before, before_valid, _ = recent[0]
+            before_time, before, before_valid, _, _ = recent[0]
         else:
             before_time, before, before_valid = now, gray, valid
         both = valid if before_valid is None else (before_valid if valid is None else valid & before_valid)
@@ -204,16 +212,24 @@ def _foreground(params: ForegroundParams, earlier: dict[str, Any]) -> StageRunne
             found = extract_foreground(before, current, chosen, valid=both)
         else:
             advance = sum(entry[3] for entry in list(recent)[1:])
-            road = compensate_road(before, current, camera.horizon_row(), camera.cx, advance)
+            below = gray.shape[0] - 1 - camera.horizon_row()
+            shift = below * advance * below / (1.0 + advance * below) if below > 0 else 0.0
+            # The turn only where the road was found to advance: with no advance the sideways
+            # search fits noise, and its sub-pixel shifts only blur the earlier frame.
+            cancelled = abs(shift) >= 1.0
+            turn = sum(entry[4] for entry in list(recent)[1:]) if cancelled else 0.0
+            road = compensate_road(
+                before, current, camera.horizon_row(), camera.cx, advance, shift=turn, focal=camera.fx
+            )
             area = road.valid if both is None else road.valid & both
             found = extract_foreground(road.warped, current, chosen, valid=area)
             span = max(now - before_time, 1e-3)
-            below = gray.shape[0] - 1 - camera.horizon_row()
-            shift = below * advance * below / (1.0 + advance * below) if below > 0 else 0.0
             found = replace(
                 found,
                 road_speed_mps=advance * camera.fy * camera.mounting_height_m / span,
-                road_cancelled=abs(shift) >= 1.0,
+                # A turn to the right moves the view left: the earlier pixel is to the right (u > 0).
+                road_yaw_rate_rps=turn / camera.fx / span,
+                road_cancelled=cancelled,
             )
         if equalized:
             found = replace(found, equalized=True)
