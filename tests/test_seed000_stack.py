@@ -64,6 +64,11 @@ def test_every_intermediate_is_logged(approach_rrd: Path, variant: str) -> None:
     assert set(levels) <= {0.0, 1.0, 2.0}
     thresholds = column(frame, f"/{variant}/lgmd/threshold", "scalars").map(lambda v: v[0])
     assert set(thresholds) == {0.78}
+    if variant == "improved":  # the road plane's motion: the approach drive is straight at 20 m/s
+        speeds = column(frame, f"/{variant}/foreground/road_speed", "scalars").map(lambda v: v[0])
+        yaw_rates = column(frame, f"/{variant}/foreground/road_yaw_rate", "scalars").map(lambda v: v[0])
+        assert np.median(speeds) == pytest.approx(20.0, rel=0.03)
+        assert np.percentile(np.abs(yaw_rates), 90) < 0.5  # deg/s
 
 
 def test_warning_text_line_when_the_state_changes(approach_rrd: Path) -> None:

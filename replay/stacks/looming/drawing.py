@@ -97,6 +97,7 @@ def _stage_series_styles(rec: rr.RecordingStream, variant: str, stage: str) -> N
         series_style(rec, f"{prefix}/count", f"{variant} live tracks")
     elif stage == "foreground":
         series_style(rec, f"{prefix}/road_speed", f"{variant} speed from the road's motion (m/s)")
+        series_style(rec, f"{prefix}/road_yaw_rate", f"{variant} yaw rate from the road's motion (deg/s)")
 
 
 @log_result.register
@@ -225,6 +226,9 @@ def _(result: Foreground, rec: rr.RecordingStream, prefix: str) -> None:
     )
     if result.road_speed_mps is not None:
         log_scalar(rec, f"{prefix}/road_speed", result.road_speed_mps)
+    if result.road_yaw_rate_rps is not None:
+        # Degrees per second: a curve's 4 deg/s reads at a glance, 0.07 rad/s does not.
+        log_scalar(rec, f"{prefix}/road_yaw_rate", float(np.degrees(result.road_yaw_rate_rps)))
 
 
 @log_result.register

@@ -40,6 +40,7 @@ SERIES_VIEWS: list[tuple[str, str, tuple[str, ...]]] = [
     ("collision_warning", "Strongest target's network output vs sigma_A", ("max_behaviour", "sigma_A")),
     ("collision_warning", "TTC from the growth of in-path targets (s)", ("ttc",)),
     ("foreground", "Speed from the road's motion (m/s)", ("road_speed",)),
+    ("foreground", "Yaw rate from the road's motion (deg/s, > 0 turning right)", ("road_yaw_rate",)),
     ("stabilization", "Stabilisation: PSNR to previous frame (dB)", ("psnr",)),
     ("stabilization", "Stabilisation: cumulative offset M (px)", ("cumulative_offset/**",)),
     ("weather", "Weather scores w1 sunny, w2 overcast, w3 foggy", ("score/**",)),
