@@ -11,7 +11,7 @@ import pytest
 from replay.frames import Frame
 from replay.pipeline import Pipeline
 from replay.synth import make_scenario, synthesize
-from replay.variants import load_variant
+from replay.variants import BUNDLED, load_variant
 from tests.conftest import RECORDINGS, blueprint_views, column, read_rrd, run_cli
 
 # Every intermediate each variant must log: (stage, output entity, a component it has).
@@ -275,6 +275,33 @@ def test_improved_stays_silent_on_curves(seed: int, curvature: float | None, con
     run = warning_run(scenario, "improved")
     assert run["collision"] is None
     assert run["warned"] == [], f"false alarm frames {run['warned']}"
+
+
+def test_an_oncoming_vehicle_on_a_curve_is_judged_by_its_point_of_impact(tmp_path: Path) -> None:
+    """A truck in the next lane comes towards the ego vehicle on a 150-220 m curve and passes
+    beside it (rendered after ``path_centre`` was chosen on the real nc07 clip: held out). On the
+    curve it crosses the straight-ahead corridor, which warns on every seed (6 of 6, 217 frames);
+    centred on its point of impact too, the corridor warns on 2 (53 frames: a left curve where the
+    truck's box merges with the lead car's, and a truck so close that it covers the road the turn
+    is measured on)."""
+    text = (BUNDLED / "improved.toml").read_text()
+    image_centred = tmp_path / "image_centred.toml"
+    image_centred.write_text(
+        text.replace('name = "improved"', 'name = "image_centred"').replace(
+            'path_centre = "both"', 'path_centre = "image"'
+        )
+    )
+    warned = {"improved": [], "image_centred": []}
+    for seed in range(6):
+        scenario = make_scenario("oncoming", seed=seed)
+        for name, variant in (("improved", "improved"), ("image_centred", str(image_centred))):
+            run = warning_run(scenario, variant)
+            assert run["collision"] is None
+            warned[name].append(len(run["warned"]))
+    print(f"oncoming seeds 0-5, warning frames: {warned}")
+    assert sum(n > 0 for n in warned["image_centred"]) == 6
+    assert sum(n > 0 for n in warned["improved"]) <= 3
+    assert sum(warned["improved"]) <= 0.5 * sum(warned["image_centred"])
 
 
 @pytest.mark.parametrize(("seed", "curvature"), [(1, 1 / 250), (2, -1 / 250)], ids=["right", "left"])

@@ -191,6 +191,31 @@ def curved(seed: int, n_frames: int | None) -> Scenario:
     )
 
 
+def oncoming(seed: int, n_frames: int | None) -> Scenario:
+    """A car in the next lane to the left comes towards the ego vehicle on a curve and passes
+    beside it; a lead car keeps its gap ahead. Safe: on the curve the oncoming car crosses the
+    camera's straight-ahead view (the real nc07 clip's van)."""
+    rng = np.random.default_rng(seed)
+    curvature = float(rng.choice([-1.0, 1.0]) * rng.uniform(1 / 220, 1 / 150))
+    ego_speed = float(rng.uniform(12.0, 16.0))
+    van = truck(
+        rng,
+        1,
+        gap_m=float(rng.uniform(75.0, 90.0)),
+        rel_speed_mps=-(ego_speed + float(rng.uniform(10.0, 14.0))),
+        lateral_m=-3.5,
+    )
+    lead = car(rng, 2, gap_m=float(rng.uniform(30.0, 40.0)), rel_speed_mps=0.3)
+    return Scenario(
+        "oncoming",
+        seed=seed,
+        n_frames=_frames(n_frames, 120),
+        curvature=curvature,
+        ego_speed_mps=ego_speed,
+        vehicles=(van, lead),
+    )
+
+
 def rear_fisheye_camera(rng: np.random.Generator) -> CameraModel:
     """640x360 rear fisheye about 1 m up, pitched down ~0.3 rad as rear cameras are (seeded mounting)."""
     k = REAR_FISHEYE_K
@@ -351,6 +376,7 @@ SCENARIOS: dict[str, Callable[[int, int | None], Scenario]] = {
     "foggy": foggy,
     "rear_view": rear_view,
     "curved": curved,
+    "oncoming": oncoming,
     "bsd_highway": bsd_highway,
     "bsd_curve": bsd_curve,
     "bsd_lane_change": bsd_lane_change,
