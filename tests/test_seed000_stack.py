@@ -304,6 +304,25 @@ def test_an_oncoming_vehicle_on_a_curve_is_judged_by_its_point_of_impact(tmp_pat
     assert sum(warned["improved"]) <= 0.5 * sum(warned["image_centred"])
 
 
+# Not met: the road-plane foreground sees a vehicle by the band its own motion along the road
+# uncovers; a vehicle stopped ahead moves with the road, and only its height's parallax differs
+# (at 40 m a 25 px car's edges move ~1.4 px in 0.2 s, under the 3x3 erosion). First warnings,
+# the ego at 20 m/s, seeds 0-2: lead stopped 0.33-0.43 s, lead at 4 m/s 0.33-0.43 s, at 8 m/s
+# 1.40-1.57 s, at 12 m/s (the approach drives) 2.50-2.67 s; original 0.13-0.37 s throughout.
+# Strict: it fails the day it passes, and the bound is then asserted for real.
+@pytest.mark.xfail(strict=True, reason="a stopped lead vehicle moves with the road: no band until ~0.4 s")
+def test_improved_warns_early_on_a_stopped_lead_vehicle() -> None:
+    """NHTSA's first FCW confirmation test: a lead vehicle stopped ahead of a car at 45 mph
+    (20 m/s), the alert by a TTC of 2.0-2.4 s. Here the ego drives at 20 m/s towards a car stopped
+    100 m (5 s) ahead; the first warning must come at a true TTC >= 1.5 s, the issue's bound."""
+    from dataclasses import replace
+
+    scenario = configured("approach", 0, DEFAULT_CONFIG)
+    lead = replace(scenario.vehicles[0], rel_speed_mps=-20.0, gap_m=100.0)
+    run = warning_run(replace(scenario, vehicles=(lead, *scenario.vehicles[1:]), n_frames=151), "improved")
+    assert run["first_ttc"] is not None and run["first_ttc"] >= MIN_WARNING_TTC_S
+
+
 @pytest.mark.parametrize(("seed", "curvature"), [(1, 1 / 250), (2, -1 / 250)], ids=["right", "left"])
 def test_improved_warns_early_on_a_curve(seed: int, curvature: float) -> None:
     """An approach on a 250 m curve either way: the first warning at a true TTC of 1.5-3.5 s, as on
