@@ -2,6 +2,8 @@
 
 from __future__ import annotations
 
+from dataclasses import replace
+
 import numpy as np
 import pytest
 
@@ -175,6 +177,18 @@ def test_the_ground_gate_is_right_for_any_camera_height() -> None:
     assert not ground_gate._in_gate(sign)
 
 
+# The scale-free motion rule as the improved variant sets it.
+SCALE_FREE = CollisionWarningParams(
+    gate="ground",
+    expansion_min=1 / 3,
+    contact_check=True,
+    path_half_width_m=1.0,
+    T_seconds=0.2,
+    min_age_s=0.33,
+    significance=2.0,
+)
+
+
 @pytest.mark.parametrize("fps", [30.0, 60.0])
 @pytest.mark.parametrize("camera_height", [1.2, 1.7])
 def test_scale_free_motion_rule_warns_by_ttc_at_any_rate_and_height(fps: float, camera_height: float) -> None:
@@ -182,15 +196,7 @@ def test_scale_free_motion_rule_warns_by_ttc_at_any_rate_and_height(fps: float, 
     > 1/3 s, the bottom closing as fast, the box in the ego corridor) warns once the TTC is under
     3 s plus the 1/3 s fit and the 0.2 s hold, at 30 and 60 fps and either camera height; the same
     car 3.5 m to the side (the next lane) never."""
-    params = CollisionWarningParams(
-        gate="ground",
-        expansion_min=1 / 3,
-        contact_check=True,
-        path_half_width_m=1.0,
-        T_seconds=0.2,
-        min_age_s=0.33,
-        significance=2.0,
-    )
+    params = SCALE_FREE
     for lateral, should_warn in ((0.0, True), (3.5, False)):
         w = CollisionWarner(params, HORIZON, WIDTH, camera_height_m=camera_height)
         first = None
@@ -228,19 +234,11 @@ def test_a_vehicle_passing_beside_the_camera_is_not_in_path_wherever_the_camera_
     closing at 25 m/s, seen by a camera turned 4 degrees off the line of travel (an uncalibrated
     dashcam, or the road curving): every point is 40 px right of where a straight camera sees it,
     so the car's box enters the straight-ahead corridor and the image-centred test warns. Its box
-    expands about the column of the line of travel, beside itself (``impact_column``): the point
-    at which it passes the camera is 1.4 m to the left of it at any distance, and with the
+    expands about the column of the line of travel, beside itself (``impact_column``): its near
+    side passes the camera 2.0 m to the left at any distance, and with the
     corridor centred there too (``path_centre = "both"``) it never warns. A car ahead in the ego
     lane, the camera straight, warns at the same distance with either."""
-    params = CollisionWarningParams(
-        gate="ground",
-        expansion_min=1 / 3,
-        contact_check=True,
-        path_half_width_m=1.0,
-        T_seconds=0.2,
-        min_age_s=0.33,
-        significance=2.0,
-    )
+    params = SCALE_FREE
     turned = 554.0 * np.tan(np.radians(4.0))
 
     def oncoming(distance: float) -> tuple[float, ...]:
@@ -248,7 +246,7 @@ def test_a_vehicle_passing_beside_the_camera_is_not_in_path_wherever_the_camera_
         return (x0 + turned, y0, x1 + turned, y1)
 
     assert _first_warning_distance(params, oncoming, 25.0, 60.0) is not None
-    both = CollisionWarningParams(**{**params.__dict__, "path_centre": "both"})
+    both = replace(params, path_centre="both")
     assert _first_warning_distance(both, oncoming, 25.0, 60.0) is None
     # Where the car's near side passes the camera: (Z / f)(x - x0), at 20 m.
     w = CollisionWarner(both, HORIZON, WIDTH, camera_height_m=1.2)
