@@ -285,6 +285,9 @@ def test_eval_on_real_clips_prints_the_per_clip_table(tmp_path: Path) -> None:
     # the uncalibrated camera, but its box expands about a point beside itself (path_centre).
     assert safe["improved"]["false_alarms"] == 0
     assert crash["improved"]["in_time"] == 1
+    # Where the road-plane warp engaged (README: on 0-30 % of the frames of the real crash clips).
+    assert 0.0 <= crash["improved"]["road_cancelled_share"] <= 1.0
+    assert crash["original"].get("road_cancelled_share") is None  # the original has no road plane
 
 
 def test_seed001_run_marks_false_and_missed_detections(tmp_path: Path) -> None:

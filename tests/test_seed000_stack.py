@@ -69,6 +69,16 @@ def test_every_intermediate_is_logged(approach_rrd: Path, variant: str) -> None:
         yaw_rates = column(frame, f"/{variant}/foreground/road_yaw_rate", "scalars").map(lambda v: v[0])
         assert np.median(speeds) == pytest.approx(20.0, rel=0.03)
         assert np.percentile(np.abs(yaw_rates), 90) < 0.5  # deg/s
+        # The road moves on every frame (20 m/s over a textured road): it must cancel on all but
+        # the first frames, whose span is too short for the bottom row to move 1 px.
+        cancelled = column(frame, f"/{variant}/foreground/road_cancelled", "scalars").map(lambda v: v[0])
+        assert np.mean(cancelled) >= 0.95, np.mean(cancelled)
+        # ... and the eval's column reads the same share back from the .rrd.
+        from replay.signals import read_run
+        from replay.stacks.looming.scoring import stage_metrics
+
+        share = stage_metrics(read_run(approach_rrd), variant)["road_cancelled_share"]
+        assert share == pytest.approx(np.mean(cancelled))
 
 
 def test_warning_text_line_when_the_state_changes(approach_rrd: Path) -> None:

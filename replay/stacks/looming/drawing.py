@@ -98,6 +98,7 @@ def _stage_series_styles(rec: rr.RecordingStream, variant: str, stage: str) -> N
     elif stage == "foreground":
         series_style(rec, f"{prefix}/road_speed", f"{variant} speed from the road's motion (m/s)")
         series_style(rec, f"{prefix}/road_yaw_rate", f"{variant} yaw rate from the road's motion (deg/s)")
+        series_style(rec, f"{prefix}/road_cancelled", f"{variant} road cancelled (1) or plain difference (0)")
 
 
 @log_result.register
@@ -226,6 +227,8 @@ def _(result: Foreground, rec: rr.RecordingStream, prefix: str) -> None:
     )
     if result.road_speed_mps is not None:
         log_scalar(rec, f"{prefix}/road_speed", result.road_speed_mps)
+        # 1 where the road cancelled, 0 where the difference was plain: the eval's share of frames.
+        log_scalar(rec, f"{prefix}/road_cancelled", float(result.road_cancelled))
     if result.road_yaw_rate_rps is not None:
         # Degrees per second: a curve's 4 deg/s reads at a glance, 0.07 rad/s does not.
         log_scalar(rec, f"{prefix}/road_yaw_rate", float(np.degrees(result.road_yaw_rate_rps)))

@@ -9,7 +9,9 @@ from replay.signals import RunData
 
 def stage_metrics(run: RunData, variant: str) -> dict[str, float | None]:
     """Global motion error against the true shake (median and 95th percentile, px per frame),
-    stabilisation PSNR to the previous frame (mean, dB), LGMD spike frames."""
+    stabilisation PSNR to the previous frame (mean, dB), LGMD spike frames, and the share of
+    frames on which the road-plane warp cancelled the road (``road_plane`` variants): where it
+    did not, the foreground is a plain difference and the targets are whole moving scenes."""
     out: dict[str, float | None] = {}
     prefix = f"/{variant}"
     if run.manifest.has_ground_truth and run.has_entity(f"{prefix}/global_motion/vector/dx"):
@@ -26,6 +28,10 @@ def stage_metrics(run: RunData, variant: str) -> dict[str, float | None]:
         psnr = run.scalars(f"{prefix}/stabilization/psnr")
         psnr = psnr[np.isfinite(psnr)]
         out["psnr_db"] = float(psnr.mean()) if psnr.size else None
+    if run.has_entity(f"{prefix}/foreground/road_cancelled"):
+        cancelled = run.scalars(f"{prefix}/foreground/road_cancelled")
+        cancelled = cancelled[np.isfinite(cancelled)]
+        out["road_cancelled_share"] = float(cancelled.mean()) if cancelled.size else None
     if run.has_entity(f"{prefix}/lgmd/spike"):
         spikes = run.scalars(f"{prefix}/lgmd/spike")
         out["lgmd_spike_frames"] = float(np.nansum(spikes))
