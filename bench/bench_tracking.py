@@ -117,7 +117,7 @@ def detector_source() -> Source | None:
     """The blindspot stack's detector as a Source, or None when it cannot be imported."""
     try:
         from replay.models import load_detector
-        from stages.blindspot.detector import DetectorParams
+        from stages.detector import DetectorParams
     except ImportError:
         return None
     detector = load_detector(DetectorParams())
@@ -225,7 +225,7 @@ def main() -> None:
         if found is not None:
             source, mode = found, "detector"
         elif args.detections == "detector":
-            parser.error("the detector (replay.models, stages.blindspot.detector) is not importable")
+            parser.error("the detector (replay.models, stages.detector) is not importable")
     print(f"detections: {mode}; {args.frames} frames per drive; metrics at IoU >= {1 - MAX_DISTANCE:g}\n")
 
     metrics_host = mm.metrics.create()

@@ -13,7 +13,7 @@ import numpy as np
 import onnxruntime as ort
 
 from replay.errors import InputError
-from stages.blindspot.detector import Detector, DetectorParams, expected_output
+from stages.detector import Detector, DetectorParams, expected_output
 
 BUNDLED_MODELS = Path(__file__).parent / "models"
 DEFAULT_NAMES = BUNDLED_MODELS / "coco.names"

@@ -15,7 +15,7 @@ from onnx import TensorProto, helper, numpy_helper
 from replay.errors import InputError
 from replay.models import BUNDLED_MODELS, load_detector
 from replay.readers import open_recording
-from stages.blindspot.detector import (
+from stages.detector import (
     Detections,
     Detector,
     DetectorParams,
@@ -294,7 +294,7 @@ def test_relative_model_path_falls_back_to_the_variant_folder(
 def test_roi_mosaic_keeps_the_upscale() -> None:
     """A wide, low lane ROI is cut into overlapping strips stacked in one network input, so the
     paper's 2x upscale survives the square input (a 420x50 band letterboxed whole would be 0.84x)."""
-    from stages.blindspot.detector import roi_mosaic
+    from stages.detector import roi_mosaic
 
     params = DetectorParams()
     layout = roi_mosaic(420, 50, params)

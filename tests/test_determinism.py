@@ -123,6 +123,9 @@ DIVERGING = {
         "/improved/lgmd/",
         "/improved/tracking/",
         "/improved/collision_warning/",
+        # The detector's boxes are moved into the stabilised frame by the same offset, and its
+        # track ids count from the start of the run.
+        "/improved/detections/",
         # Track ids count from the start of the run (here 45 apart); the boxes and curves agree.
         "/original/tracking/boxes:Boxes2D:class_ids",
         "/original/tracking/boxes:Boxes2D:labels",

@@ -35,6 +35,8 @@ INTERMEDIATES = [
     ("lgmd", "layers/summation", "blob"),
     ("lgmd", "membrane_potential", "scalars"),
     ("lgmd", "threshold", "scalars"),
+    ("detections", "boxes", "half_sizes"),
+    ("detections", "tracks", "class_ids"),
     ("collision_warning", "level", "scalars"),
     ("collision_warning", "sigma_A", "scalars"),
     ("collision_warning", "max_behaviour", "scalars"),
@@ -314,23 +316,44 @@ def test_an_oncoming_vehicle_on_a_curve_is_judged_by_its_point_of_impact(tmp_pat
     assert sum(warned["improved"]) <= 0.5 * sum(warned["image_centred"])
 
 
-# Not met: the road-plane foreground sees a vehicle by the band its own motion along the road
-# uncovers; a vehicle stopped ahead moves with the road, and only its height's parallax differs
-# (at 40 m a 25 px car's edges move ~1.4 px in 0.2 s, under the 3x3 erosion). First warnings,
-# the ego at 20 m/s, seeds 0-2: lead stopped 0.33-0.43 s, lead at 4 m/s 0.33-0.43 s, at 8 m/s
-# 1.40-1.57 s, at 12 m/s (the approach drives) 2.50-2.67 s; original 0.13-0.37 s throughout.
-# Strict: it fails the day it passes, and the bound is then asserted for real.
-@pytest.mark.xfail(strict=True, reason="a stopped lead vehicle moves with the road: no band until ~0.4 s")
-def test_improved_warns_early_on_a_stopped_lead_vehicle() -> None:
+# The road-plane foreground sees a vehicle by the band its own motion along the road uncovers; a
+# vehicle stopped ahead moves with the road, and its edges move under the 3x3 erosion until ~0.4 s
+# before the collision (the first warnings came at a TTC of 0.33-0.43 s, lead stopped or at 4 m/s,
+# seeds 0-2). The detector's targets, judged by their image's scale change (the "scale" rule), see
+# it from 100 m. Chosen on seeds 0-2 at 640x360, 30 fps, 1.2 m (the lead stopped, at 4, 8 and 12
+# m/s); the other rows are held out.
+STOPPED_LEAD_CASES = [
+    ("640x360", 0, 0.0),
+    ("640x360", 2, 4.0),
+    ("1280x720", 1, 0.0),
+    ("60fps", 0, 8.0),
+    ("1.7m", 1, 0.0),
+]
+STOPPED_LEAD_CONFIGS = {
+    "640x360": DEFAULT_CONFIG,
+    "1280x720": (1280, 720, 30.0, 1.2),
+    "60fps": (640, 360, 60.0, 1.2),
+    "1.7m": (640, 360, 30.0, 1.7),
+}
+
+
+@pytest.mark.parametrize(("config", "seed", "lead_speed"), STOPPED_LEAD_CASES)
+def test_improved_warns_early_on_a_stopped_or_slow_lead_vehicle(
+    config: str, seed: int, lead_speed: float
+) -> None:
     """NHTSA's first FCW confirmation test: a lead vehicle stopped ahead of a car at 45 mph
     (20 m/s), the alert by a TTC of 2.0-2.4 s. Here the ego drives at 20 m/s towards a car stopped
-    100 m (5 s) ahead; the first warning must come at a true TTC >= 1.5 s, the issue's bound."""
+    (or slow) 5 s ahead; the first warning must come at a true TTC >= 1.5 s (the issue's bound)
+    and not before 3.5 s (the eval's window: earlier counts as an early alarm)."""
     from dataclasses import replace
 
-    scenario = configured("approach", 0, DEFAULT_CONFIG)
-    lead = replace(scenario.vehicles[0], rel_speed_mps=-20.0, gap_m=100.0)
-    run = warning_run(replace(scenario, vehicles=(lead, *scenario.vehicles[1:]), n_frames=151), "improved")
-    assert run["first_ttc"] is not None and run["first_ttc"] >= MIN_WARNING_TTC_S
+    scenario = configured("approach", seed, STOPPED_LEAD_CONFIGS[config])
+    closing = 20.0 - lead_speed
+    lead = replace(scenario.vehicles[0], rel_speed_mps=-closing, gap_m=5.0 * closing)
+    frames = int(5.0 * scenario.fps) + 1
+    run = warning_run(replace(scenario, vehicles=(lead, *scenario.vehicles[1:]), n_frames=frames), "improved")
+    assert run["first_ttc"] is not None
+    assert MIN_WARNING_TTC_S <= run["first_ttc"] <= 3.5, run["first_ttc"]
 
 
 @pytest.mark.parametrize(("seed", "curvature"), [(1, 1 / 250), (2, -1 / 250)], ids=["right", "left"])

@@ -309,3 +309,47 @@ def test_where_the_road_did_not_cancel_a_flat_box_is_road_texture() -> None:
     assert w._in_gate(patch) and w._in_gate(car)
     w.update((), {}, ffi=0.0, T_ffi=10.0, road_cancelled=False)
     assert not w._in_gate(patch) and w._in_gate(car)
+
+
+def _scale_warning(
+    box_at, rate_at, fps: float = 30.0, seconds: float = 1.6, **overrides: object
+) -> int | None:
+    """The first frame at warning level 2 of a detector's target (its id in ``scale_rates``) whose
+    box at time t is ``box_at(t)`` and whose scale-change rate is ``rate_at(t)``; None if none."""
+    params = replace(SCALE_FREE, rules=("network", "motion", "scale"), path_centre="both", **overrides)
+    w = CollisionWarner(params, HORIZON, WIDTH, camera_height_m=1.2)
+    for i in range(int(seconds * fps)):
+        times = np.arange(i + 1) / fps
+        target = timed_track(7, box_at, times[-30:])
+        level = w.update(
+            (target,), {7: 0.99}, ffi=0.0, T_ffi=10.0, time_s=times[-1], scale_rates={7: rate_at(times[-1])}
+        )
+        if level.level == 2:
+            return i
+    return None
+
+
+def test_a_detectors_target_is_judged_by_its_scale_change_alone() -> None:
+    """A car stopped 55 m ahead, the ego at 20 m/s: its true scale-change rate (1 / TTC) is over
+    1/3 from the start, and the rule warns once the track has a second of growth behind it and
+    has counted 0.2 s. The network's output (0.99 here) is not asked of a detector's box. Not
+    judged: a rate under 1/3 (TTC over 3 s); a box that grows about a fixed bottom (the real
+    nc07 clip's car tipping onto two wheels 15-20 m ahead read a TTC of 0.9 s); a box over half
+    the image wide; a car in the next lane; and a rate with no reading yet."""
+    approaching = lambda t: car_box(55.0 - 20.0 * t)  # noqa: E731
+    rate = lambda t: 20.0 / (55.0 - 20.0 * t)  # noqa: E731
+    # Frame 29 is the track's 30th (1 s of growth at 30 fps); counted from there, the sixth frame
+    # in a row (T_seconds 0.2 s) warns: frame 34.
+    assert _scale_warning(approaching, rate) == 29 + 5
+    assert _scale_warning(approaching, lambda t: 0.3) is None
+
+    def tipping(t: float) -> tuple[float, ...]:
+        x0, y0, x1, y1 = car_box(18.0)
+        grow = 1.0 + 0.5 * t
+        return (x0 - 10 * t, y1 - (y1 - y0) * grow, x1 + 10 * t, y1)  # taller and wider, bottom fixed
+
+    assert _scale_warning(tipping, lambda t: 1.0 / 0.9) is None
+    wide = lambda t: (WIDTH * 0.2 - t, HORIZON - 40.0, WIDTH * 0.75 + t, HORIZON + 60.0 + 5 * t)  # noqa: E731
+    assert _scale_warning(wide, rate) is None
+    assert _scale_warning(lambda t: car_box(55.0 - 20.0 * t, 3.5), rate) is None
+    assert _scale_warning(approaching, lambda t: None) is None

@@ -84,6 +84,13 @@ per-second and metric forms of the thresholds):
   ``sigma_A_margin``, 1/2 + 0.1 on a quiet scene, and holds while any target is dangerous, so the
   approaching vehicle cannot raise its own threshold (the "ffi" rule raised it with the masked
   FFI, which the approaching target itself drives).
+- "scale" (ours, ``improved``): targets a detector proposed (``stages.detector``, tracked like the
+  foreground's) are judged by their image's scale change alone (``stages.looming.scale``,
+  Dagan et al. 2004): in the gate and the corridor, ln(s) / dt above ``expansion_min`` (1 / TTC
+  over 1/3 s). The road-plane foreground sees a vehicle by the band its motion along the road
+  uncovers, so a stopped car, which moves with the road, showed no pixel until ~0.4 s before
+  the collision; its appearance shows it from 100 m. The network and motion rules are not asked
+  of these targets: their boxes are the detector's, not the network's foreground.
 """
 
 from __future__ import annotations
@@ -111,6 +118,10 @@ class CollisionWarningParams:
     # field's LGMD spikes against T_sp with no targets and no direction; "network" and "motion"
     # are Fig. 6's two branches.
     rules: tuple[str, ...] = ("network", "motion")
+    # The "scale" rule judges no box wider than this share of the image (ours; 0 = any width),
+    # and asks the box's width to have grown significantly over the last ``scale_trend_s``.
+    max_width: float = 0.5
+    scale_trend_s: float = 1.0
     # Where a target must be to be judged: "horizon" (its box spans the horizon row), "ground"
     # (it stands on the road and is at least ``min_height_m`` tall there), or "none".
     gate: str = "horizon"
@@ -160,9 +171,9 @@ class CollisionWarningParams:
             raise ValueError(f"T must be >= 1, got {self.T}")
         if not 0.0 <= self.kappa <= 1.0:
             raise ValueError(f"kappa must be in [0, 1], got {self.kappa}")
-        unknown = set(self.rules) - {"field", "network", "motion"}
+        unknown = set(self.rules) - {"field", "network", "motion", "scale"}
         if unknown or not self.rules:
-            raise ValueError(f"rules must be some of 'field', 'network', 'motion', got {self.rules}")
+            raise ValueError(f"rules must be some of 'field', 'network', 'motion', 'scale', got {self.rules}")
         if self.gate not in ("horizon", "ground", "none"):
             raise ValueError(f"gate must be 'horizon', 'ground' or 'none', got {self.gate!r}")
         if self.path_centre not in ("image", "impact", "both"):
@@ -238,6 +249,22 @@ def impact_column(track: Track, observations: int) -> float | None:
         return None
     left, right = track.box[0], track.box[2]
     return left - left_rate * (right - left) / (right_rate - left_rate)
+
+
+def expansion_centre(track: Track, observations: int, rate: float) -> float | None:
+    """``impact_column`` for a box whose size is a detector's jitter: the column x0 its image
+    expands about, from the centre's least-squares velocity v (px/s, over the last
+    ``observations``) and the scale-change rate r (1/s, ``stages.looming.scale``): a point at x
+    moves at r (x - x0), so x0 = x_c - v / r. None without times or growth."""
+    if track.times is None or rate <= 0:
+        return None
+    times = np.asarray(track.times[-observations:], dtype=np.float64)
+    if len(times) < 3 or np.ptp(times) <= 0:
+        return None
+    centres = track.history[-observations:, 0]
+    t = times - times.mean()
+    velocity = float(np.dot(t, centres - centres.mean()) / np.dot(t, t))
+    return (track.box[0] + track.box[2]) / 2.0 - velocity / rate
 
 
 def target_potential(
@@ -316,15 +343,26 @@ class CollisionWarner:
         squares: a box that merges with a fragment for one frame in ten is an outlier the median
         ignores, where it triples a least-squares standard error."""
         n = min_age or self.params.min_age
+        return self._rises(track, np.asarray(track.sizes[-n:, 0], dtype=np.float64), n)
+
+    def _bottom_descends(self, track: Track, observations: int) -> bool:
+        """Does the box's bottom row, its ground contact, move down the image (come closer), by
+        the same Theil-Sen test as the width? A box that grows about a fixed bottom is no vehicle
+        closing: on the real nc07 clip a car tipping onto two wheels 15-20 m ahead."""
+        bottoms = track.history[-observations:, 1] + track.sizes[-observations:, 1] / 2
+        return self._rises(track, np.asarray(bottoms, dtype=np.float64), observations)
+
+    def _rises(self, track: Track, values: np.ndarray, n: int) -> bool:
+        """The Theil-Sen slope of ``values`` (the track's last ``n`` observations) has its
+        ``significance``-sigma interval above zero."""
         frames = np.asarray(track.frames[-n:], dtype=np.float64)
-        widths = np.asarray(track.sizes[-n:, 0], dtype=np.float64)
         if len(frames) < 3 or np.ptp(frames) == 0:
             return False
         # Imported here: scipy.stats costs ~0.3 s to import, which the first frame need not wait for.
         from scipy import stats
 
         confidence = float(2.0 * stats.norm.cdf(self.params.significance) - 1.0)
-        _, _, low, _ = stats.theilslopes(widths, frames, alpha=confidence)
+        _, _, low, _ = stats.theilslopes(values, frames, alpha=confidence)
         return bool(low > 0.0)
 
     def _in_gate(self, track: Track) -> bool:
@@ -348,6 +386,13 @@ class CollisionWarner:
             least = self.params.min_height_plain_m
         return bottom - top >= below * least / self.camera_height_m
 
+    def _too_wide(self, track: Track) -> bool:
+        """Is the box wider than ``max_width`` of the image? With a 60 degree lens a 1.8 m car that
+        wide is within 3 m; a detector's box that wide is more often the whole scene."""
+        if self.image_width is None or self.params.max_width <= 0:
+            return False
+        return track.box[2] - track.box[0] > self.params.max_width * self.image_width
+
     def _clipped(self, track: Track) -> bool:
         """Did the box touch the left or right image border in its motion curve?"""
         if self.image_width is None or len(track.history) == 0:
@@ -362,8 +407,12 @@ class CollisionWarner:
             return track.expansion_rate > self.params.expansion_min
         return track.slope > self.params.slope_min
 
-    def _towards(self, track: Track, min_age: int = 0) -> bool:
-        """Fig. 6's direction test, or the corridor test when path_half_width_m is set."""
+    def _towards(
+        self, track: Track, min_age: int = 0, scale_rate: float | None = None, trend: int = 0
+    ) -> bool:
+        """Fig. 6's direction test, or the corridor test when path_half_width_m is set. With
+        ``scale_rate`` (a detector's box, whose edges' rates are jitter) the impact column is the
+        ``expansion_centre`` from it."""
         p = self.params
         if p.path_half_width_m <= 0 or self.horizon_row is None or not self.camera_height_m:
             return abs(track.direction) > p.direction_min
@@ -373,7 +422,11 @@ class CollisionWarner:
         if p.path_centre in ("image", "both"):
             centres.append(self.image_width / 2 if self.image_width else (track.box[0] + track.box[2]) / 2)
         if p.path_centre in ("impact", "both"):
-            impact = impact_column(track, min_age or p.min_age)
+            observations = min_age or p.min_age
+            if scale_rate is not None:
+                impact = expansion_centre(track, trend or observations, scale_rate)
+            else:
+                impact = impact_column(track, observations)
             if impact is None:
                 return False
             centres.append(impact)
@@ -403,10 +456,13 @@ class CollisionWarner:
         membrane_potential: float = 0.5,
         field_spike: bool = False,
         road_cancelled: bool = True,
+        scale_rates: dict[int, float | None] | None = None,
     ) -> CollisionWarning:
         """``behaviour`` maps track id to its network output; ``ffi``/``T_ffi``, the whole field's
         ``membrane_potential`` and whether it spiked, from the LGMD; ``time_s`` the frame's time;
-        ``road_cancelled``, whether the foreground cancelled the road (else a plain difference)."""
+        ``road_cancelled``, whether the foreground cancelled the road (else a plain difference);
+        ``scale_rates``, for the tracks a detector proposed, their scale-change rate ln(s) / dt
+        (None while they have no reading): those are judged by the "scale" rule alone."""
         p = self.params
         self._road_cancelled = road_cancelled
         dt = None
@@ -423,14 +479,34 @@ class CollisionWarner:
             sigma_a = self._sigma_a
         min_age = self._frames(p.min_age_s, p.min_age)
         hold = self._frames(p.T_seconds, p.T)
+        trend = self._frames(p.scale_trend_s, 30)
         streak: dict[int, int] = {}
         assessments = []
+        scale_rates = scale_rates or {}
         for track in tracks:
             output = behaviour.get(track.track_id, 0.5)
             reason = None
             in_gate = track.missed == 0 and self._in_gate(track)
-            in_path = in_gate and self._towards(track, min_age)
-            if in_gate:
+            proposed = track.track_id in scale_rates
+            rate = scale_rates.get(track.track_id)
+            if proposed:
+                in_path = in_gate and rate is not None and self._towards(track, min_age, rate, trend)
+            else:
+                in_path = in_gate and self._towards(track, min_age)
+            if proposed:
+                if (
+                    "scale" in p.rules
+                    and in_path
+                    and rate is not None
+                    and rate > p.expansion_min
+                    and not self._clipped(track)
+                    and not self._too_wide(track)
+                    and track.age >= trend
+                    and self._growth_is_significant(track, trend)
+                    and self._bottom_descends(track, trend)
+                ):
+                    reason = "scale"
+            elif in_gate:
                 if "network" in p.rules and output > sigma_a:
                     reason = "network"
                 elif (
@@ -445,7 +521,8 @@ class CollisionWarner:
                     reason = "motion"
             count = self._previous_streak(track) + 1 if reason else 0
             streak[track.track_id] = count
-            ttc = 1.0 / track.expansion_rate if track.expansion_rate > 0 else None
+            rate = scale_rates.get(track.track_id) if proposed else track.expansion_rate
+            ttc = 1.0 / rate if rate is not None and rate > 0 else None
             assessments.append(
                 TargetAssessment(
                     track.track_id,

@@ -24,10 +24,10 @@ from replay.rerun_log import (
     xyxy_boxes,
 )
 from stages.blindspot.box_tracking import BoxTrackingResult
-from stages.blindspot.detector import Detections
 from stages.blindspot.lane_tracking import LaneResult
 from stages.blindspot.vanishing import VanishingPoint
 from stages.blindspot.warning import LEVEL_NAMES, CollisionRisk
+from stages.detector import Detections
 
 # W_C 0..3: grey (nothing to warn about), green, yellow, red.
 LEVEL_COLOURS = {0: (170, 170, 170), 1: (80, 220, 80), 2: (255, 200, 0), 3: (255, 40, 40)}

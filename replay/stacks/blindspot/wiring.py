@@ -23,13 +23,13 @@ from replay.models import load_detector
 from replay.stacks.base import FrameContext, StageDef, StageRunner
 from replay.stacks.blindspot.truth import true_level
 from stages.blindspot.box_tracking import BoxTracker, BoxTrackerParams, BoxTrackingResult
-from stages.blindspot.detector import Detections, DetectorParams
 from stages.blindspot.horizon_shift import HorizonShift
 from stages.blindspot.lane_roi import LaneRoiParams, lane_roi
 from stages.blindspot.lane_tracking import LaneParams, LaneResult, LaneTracker
 from stages.blindspot.vanishing import VanishingEstimator, VanishingParams, VanishingPoint, ground_distance
 from stages.blindspot.warning import CollisionRisk, RiskEstimator, WarningParams
 from stages.camera import CameraModel
+from stages.detector import Detections, DetectorParams
 
 
 def _camera(ctx: FrameContext) -> CameraModel:

@@ -18,7 +18,7 @@ MASKED_CLASSES = VEHICLE_CLASSES | {"person", "bicycle"}
 def teacher_detector(model: str | Path, fmt: str | None = None, score: float = 0.4):  # type: ignore[no-untyped-def]
     """The ONNX teacher: YOLOX (416x416, BGR 0..255, letterbox padded 114) or a FastestDet-like model."""
     from replay.models import load_detector
-    from stages.blindspot.detector import DetectorParams
+    from stages.detector import DetectorParams
 
     fmt = fmt or ("yolox" if "yolox" in str(model) else "fastestdet")
     if fmt == "yolox":

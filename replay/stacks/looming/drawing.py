@@ -22,6 +22,7 @@ from replay.rerun_log import (
 )
 from stages.looming.lgmd import LGMDResult
 from stages.looming.motion import GlobalMotion
+from stages.looming.proposals import DETECTION_ID_OFFSET, DetectedTargets
 from stages.looming.stabilization import Stabilized
 from stages.looming.targets import Foreground, Regions
 from stages.looming.tracking import TrackingResult
@@ -34,6 +35,8 @@ ARROW_SCALE = 10.0
 GLOBAL_COLOUR = (255, 200, 0)
 FOREGROUND_COLOUR = (255, 140, 0)
 REGION_COLOUR = (200, 80, 255)
+DETECTION_COLOUR = (0, 200, 255)
+ROI_COLOUR = (120, 120, 255)
 WARNING_NAMES = {0: "safe", 1: "caution", 2: "WARNING"}
 TTC_SHOWN_S = 10.0  # the TTC series is clipped here: a target barely growing has a TTC of minutes
 # LGMD layers are logged at most this wide: enough to see the layer, cheap in the .rrd.
@@ -99,6 +102,13 @@ def _stage_series_styles(rec: rr.RecordingStream, variant: str, stage: str) -> N
         series_style(rec, f"{prefix}/road_speed", f"{variant} speed from the road's motion (m/s)")
         series_style(rec, f"{prefix}/road_yaw_rate", f"{variant} yaw rate from the road's motion (deg/s)")
         series_style(rec, f"{prefix}/road_cancelled", f"{variant} road cancelled (1) or plain difference (0)")
+
+
+def target_name(track_id: int) -> str:
+    """A target's id as labels show it: "#12" for the foreground's, "#d12" for the detector's."""
+    if track_id >= DETECTION_ID_OFFSET:
+        return f"#d{track_id - DETECTION_ID_OFFSET}"
+    return f"#{track_id}"
 
 
 @log_result.register
@@ -309,7 +319,11 @@ def _(result: CollisionWarning, rec: rr.RecordingStream, prefix: str) -> None:
         xyxy_boxes(
             [t.box for t in dangerous],
             colors=[WARNING_COLOURS[2 if t.track_id in result.warning_ids else 1] for t in dangerous],
-            labels=[f"#{t.track_id} {t.reason} {t.dangerous_frames}f" for t in dangerous],
+            labels=[
+                f"{target_name(t.track_id)} {t.reason} {t.dangerous_frames}f"
+                + (f" TTC {t.ttc_s:.1f} s" if t.ttc_s is not None and t.reason == "scale" else "")
+                for t in dangerous
+            ],
             radii=2.0,
         ),
     )
@@ -318,7 +332,7 @@ def _(result: CollisionWarning, rec: rr.RecordingStream, prefix: str) -> None:
 
 @event_state.register
 def _(result: CollisionWarning) -> tuple[object, str, str]:
-    ids = ", ".join(f"#{i}" for i in result.warning_ids)
+    ids = ", ".join(target_name(i) for i in result.warning_ids)
     text = f"{WARNING_NAMES[result.level]}" + (f" (targets {ids})" if ids else "")
     return result.level, text, rr.TextLogLevel.WARN if result.level == 2 else rr.TextLogLevel.INFO
 
@@ -334,3 +348,38 @@ def _(result: Foreground) -> tuple[object, str, str]:
     how = "road cancelled" if result.road_cancelled else "plain difference (road not cancelled)"
     text = f"foreground: {how}" + (", frames contrast-equalised for fog" if result.equalized else "")
     return (result.road_cancelled, result.equalized), text, rr.TextLogLevel.INFO
+
+
+@log_result.register
+def _(result: DetectedTargets, rec: rr.RecordingStream, prefix: str) -> None:
+    found = result.detections
+    rec.log(
+        f"{prefix}/boxes",
+        xyxy_boxes(
+            found.boxes, labels=list(found.class_names), colors=DETECTION_COLOUR, radii=0.5, show_labels=False
+        ),
+    )
+    if found.roi is not None:
+        rec.log(
+            f"{prefix}/roi",
+            rr.Boxes2D(
+                array=[found.roi], array_format=rr.Box2DFormat.XYXY, colors=ROI_COLOUR, labels=["band"]
+            ),
+        )
+    tracks = result.tracking.tracks
+
+    def label(track_id: int) -> str:
+        rate = result.scale_rates.get(track_id)
+        ttc = f"TTC {1.0 / rate:.1f} s" if rate is not None and rate > 0 else "no TTC"
+        return f"{target_name(track_id)} scale {ttc}"
+
+    rec.log(
+        f"{prefix}/tracks",
+        xyxy_boxes(
+            [t.box for t in tracks],
+            class_ids=track_class_ids(t.track_id for t in tracks),
+            labels=[label(t.track_id) for t in tracks],
+            show_labels=False,
+        ),
+    )
+    log_scalar(rec, f"{prefix}/count", float(len(found.scores)))

@@ -21,6 +21,7 @@ STABILIZED_OVERLAYS: dict[str, list[str]] = {
     "foreground": ["mask"],
     "regions": ["boxes"],
     "tracking": ["boxes", "curves"],
+    "detections": ["boxes", "roi", "tracks"],
     "collision_warning": ["boxes"],
 }
 # Hidden by default: the per-cell motion (a dozen boxes and arrows under the global vector), the
@@ -30,7 +31,12 @@ STABILIZED_OVERLAYS: dict[str, list[str]] = {
 # while counting up, red warning.
 HIDDEN_CAMERA = {"global_motion": ["cells", "cell_vectors"]}
 HIDDEN_TRUTH = ["/ground_truth/lanes", "/ground_truth/vanishing_point"]
-HIDDEN_STABILIZED = {"foreground": ["mask"], "regions": ["boxes"], "tracking": ["boxes", "curves"]}
+HIDDEN_STABILIZED = {
+    "foreground": ["mask"],
+    "regions": ["boxes"],
+    "tracking": ["boxes", "curves"],
+    "detections": ["boxes", "roi", "tracks"],
+}
 LGMD_LAYERS = ["photoreceptor", "excitation", "inhibition", "summation"]
 # Time-series views, in display order: (stage, title, outputs under /<variant>/<stage>/). The
 # first KEY_SERIES get room in the blueprint: the warning level and the signal it comes from.

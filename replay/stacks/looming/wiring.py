@@ -7,16 +7,25 @@ from __future__ import annotations
 
 import math
 from collections import deque
-from dataclasses import dataclass, replace
+from dataclasses import dataclass, fields, replace
 from typing import Any, Literal
 
 import cv2
 import numpy as np
 
+from replay.models import load_detector
 from replay.stacks.base import FrameContext, StageDef, StageRunner
 from stages.camera import CameraModel
+from stages.detector import DetectorParams
 from stages.looming.lgmd import LGMD, LGMDParams
 from stages.looming.motion import GlobalMotion, GlobalMotionEstimator, GlobalMotionParams
+from stages.looming.proposals import (
+    DETECTION_ID_OFFSET,
+    DetectedTargets,
+    ScaleRates,
+    offset_ids,
+    one_box_per_vehicle,
+)
 from stages.looming.road import RoadSpeedFilter, compensate_road, estimate_road_motion
 from stages.looming.stabilization import StabilizationParams, Stabilized, Stabilizer, shift_image
 from stages.looming.targets import (
@@ -270,6 +279,76 @@ def _tracking(params: TrackerParams, earlier: dict[str, Any]) -> StageRunner:
 
 
 @dataclass(frozen=True)
+class DetectionsParams(DetectorParams):
+    """Vehicle proposals from an ONNX detector for the improved stack (ours, not the paper's), and
+    the scale change of each one's image (``stages.looming.proposals``)."""
+
+    classes: tuple[str, ...] = ("car", "motorcycle", "bus", "truck")
+    # input_mode = "lane_roi": the second pass over a band around the horizon (no lanes here):
+    # x0, x1 as fractions of the width, y0, y1 as fractions of the height from the horizon row.
+    band: tuple[float, float, float, float] = (0.25, 0.75, -0.1, 0.2)
+    vehicle_nms: float = 0.3  # class-agnostic NMS over the boxes (one box per vehicle)
+    # Tracks of the boxes match within this many px (of a ``reference_width`` of [tracking]):
+    # boxes are not fragments, and two cars side by side 100 m ahead are 30 px apart at 640 px.
+    match_distance: float = 15.0
+    scale_baseline_s: float = 0.33  # the scale change against the frame this long before
+    scale_readings: int = 5  # a track's rate is the median of its last readings ...
+    min_readings: int = 3  # ... once it has this many
+
+    def __post_init__(self) -> None:
+        super().__post_init__()
+        band = tuple(float(v) for v in self.band)
+        if len(band) != 4 or not (0.0 <= band[0] < band[1] <= 1.0 and band[2] < band[3]):
+            raise ValueError(
+                f"band must be [x0, x1, y0, y1] with 0 <= x0 < x1 <= 1 and y0 < y1, got {self.band}"
+            )
+        object.__setattr__(self, "band", band)
+        ScaleRates(self.scale_baseline_s, self.scale_readings, self.min_readings)  # checks them
+
+
+def _band(
+    params: DetectionsParams, camera: CameraModel | None, shape: tuple[int, ...]
+) -> tuple[int, int, int, int]:
+    height, width = shape[:2]
+    horizon = camera.horizon_row() if camera is not None else height / 2.0
+    x0, x1, y0, y1 = params.band
+    top = int(np.clip(horizon + y0 * height, 0, height - 1))
+    bottom = int(np.clip(horizon + y1 * height, top + 1, height))
+    return int(x0 * width), top, int(x1 * width), bottom
+
+
+def _detections(params: DetectionsParams, earlier: dict[str, Any]) -> StageRunner:
+    base = DetectorParams(**{f.name: getattr(params, f.name) for f in fields(DetectorParams)})
+    detector = load_detector(base, earlier.get("_source"))  # a bad model fails before any frame
+    tracker_params = replace(earlier.get("tracking") or TrackerParams(), match_distance=params.match_distance)
+    tracker: dict[str, TargetTracker] = {}
+    rates = ScaleRates(params.scale_baseline_s, params.scale_readings, params.min_readings)
+
+    def run(ctx: FrameContext) -> DetectedTargets:
+        roi = _band(params, ctx.camera, ctx.frame.image.shape) if params.input_mode == "lane_roi" else None
+        found = one_box_per_vehicle(detector.detect(ctx.frame.image, roi), params.vehicle_nms)
+        stabilized: Stabilized | None = ctx.results.get("stabilization")
+        if stabilized is not None and len(found):
+            # The detector saw the raw frame; the targets live in the stabilised one.
+            dx, dy = stabilized.compensation
+            found = replace(found, boxes=(found.boxes + np.float32([dx, dy, dx, dy])).astype(np.float32))
+        gray = stabilized_gray(ctx)
+        if "tracker" not in tracker:
+            tracker["tracker"] = TargetTracker(
+                tracker_params.at_width(gray.shape[1]), image_size=gray.shape[::-1]
+            )
+        tracked = tracker["tracker"].update(found.boxes.reshape(-1, 4), time_s=time_s(ctx))
+        height, width = gray.shape
+        columns = (params.band[0] * width, params.band[1] * width)
+        horizon = ctx.camera.horizon_row() if ctx.camera is not None else None
+        by_id = rates.update(time_s(ctx), gray, tracked, columns, horizon)
+        scale_rates = {track_id + DETECTION_ID_OFFSET: rate for track_id, rate in by_id.items()}
+        return DetectedTargets(found, offset_ids(tracked), scale_rates)
+
+    return run
+
+
+@dataclass(frozen=True)
 class LGMDStageParams(LGMDParams):
     """LGMD parameters plus what the variant feeds the network."""
 
@@ -318,6 +397,9 @@ def _collision_warning(params: CollisionWarningParams, earlier: dict[str, Any]) 
     def run(ctx: FrameContext) -> Any:
         lgmd = ctx.results["lgmd"]
         tracks = ctx.results["tracking"].tracks
+        detected: DetectedTargets | None = ctx.results.get("detections")
+        if detected is not None:
+            tracks = tracks + detected.tracking.tracks
         scale = 1.0 / lgmd_params.downsample
         behaviour = {
             t.track_id: target_potential(lgmd.summation, t.box, scale, lgmd_params.C_sig) for t in tracks
@@ -332,6 +414,7 @@ def _collision_warning(params: CollisionWarningParams, earlier: dict[str, Any]) 
             membrane_potential=lgmd.membrane_potential,
             field_spike=lgmd.spike,
             road_cancelled=foreground.road_cancelled if foreground is not None else True,
+            scale_rates=detected.scale_rates if detected is not None else None,
         )
 
     return run
@@ -352,6 +435,7 @@ STAGES: dict[str, StageDef] = {
     "foreground": StageDef(ForegroundParams, _foreground, requires=(), requires_when=_foreground_requires),
     "regions": StageDef(RegionSynthesisParams, _regions, requires=("foreground",)),
     "tracking": StageDef(TrackerParams, _tracking, requires=("regions",)),
+    "detections": StageDef(DetectionsParams, _detections),
     "lgmd": StageDef(LGMDStageParams, _lgmd, requires_when=_lgmd_requires),
     "collision_warning": StageDef(CollisionWarningParams, _collision_warning, requires=("tracking", "lgmd")),
 }

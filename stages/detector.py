@@ -1,5 +1,8 @@
 """Object detector stage: one ONNX network, decoded and filtered into vehicle boxes.
 
+Shared by the stacks (seed 001's detector, seed 002's teacher, seed 000's improved proposals),
+so it lives beside the camera model rather than in one paper's folder.
+
 The seed-001 paper compares two ways of feeding the frame to the detector (Table 2, Table 10):
 the whole frame zero-padded to the network's square input ("letterbox"), and the whole frame plus
 a second pass on the lane region of interest, cropped and upscaled 2x ("lane_roi"), which finds

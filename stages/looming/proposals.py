@@ -1,0 +1,120 @@
+"""Vehicle proposals for the improved seed-000 stack (ours): a detector's boxes, tracked like the
+foreground's targets, each with the scale-change rate of its image (``stages.looming.scale``).
+
+The road-plane foreground sees a vehicle by the band its own motion along the road uncovers; a
+stopped car moves with the road and showed no pixel until ~0.4 s before the collision on the
+rendered stopped-lead drives. Its appearance shows it from 100 m, and the scale change of the
+pixels inside its box gives its time to contact (``stages.looming.warning``, the "scale" rule).
+"""
+
+from __future__ import annotations
+
+from collections import deque
+from dataclasses import dataclass, field, replace
+
+import numpy as np
+
+from stages.detector import Detections, class_aware_nms
+from stages.looming.scale import scale_change
+from stages.looming.tracking import TrackingResult
+
+# Tracks of detector boxes get ids from here on, apart from the foreground's (the warner counts
+# each target's frames in a row by id).
+DETECTION_ID_OFFSET = 1_000_000
+
+
+@dataclass(frozen=True)
+class DetectedTargets:
+    detections: Detections  # boxes in the stabilised frame's pixels
+    tracking: TrackingResult  # their tracks (formulas 14-15, as the foreground's), ids offset
+    # Per live track id: the median scale-change rate ln(s) / dt of its last readings, per second
+    # (1 / TTC), or None while it has too few.
+    scale_rates: dict[int, float | None] = field(default_factory=dict)
+
+
+def one_box_per_vehicle(found: Detections, iou_threshold: float) -> Detections:
+    """The detections after class-agnostic NMS: the detector's NMS is per class, so one vehicle
+    can keep a "car" and a "truck" box, and two boxes on one car make two tracks that trade it."""
+    if len(found) < 2:
+        return found
+    keep = class_aware_nms(found.boxes, found.scores, np.zeros(len(found), np.int64), iou_threshold)
+    return replace(
+        found,
+        boxes=found.boxes[keep],
+        scores=found.scores[keep],
+        class_ids=found.class_ids[keep],
+        class_names=tuple(found.class_names[i] for i in keep),
+        source=found.source[keep],
+    )
+
+
+def offset_ids(result: TrackingResult, offset: int = DETECTION_ID_OFFSET) -> TrackingResult:
+    """The same tracks with their ids moved by ``offset``."""
+    return TrackingResult(
+        frame=result.frame,
+        tracks=tuple(replace(t, track_id=t.track_id + offset) for t in result.tracks),
+        new_ids=tuple(i + offset for i in result.new_ids),
+        dropped_ids=tuple(i + offset for i in result.dropped_ids),
+    )
+
+
+class ScaleRates:
+    """Each track's scale-change rate: its current box's pixels against the frame ``baseline_s``
+    back (the newest at least that old), the median of its last ``readings`` readings once it has
+    ``min_readings``. One reading is noisy (+-10 % from 50 m on the rendered drives, single
+    readings up to +45 %); the median of five is not swayed by one."""
+
+    def __init__(
+        self, baseline_s: float = 0.33, readings: int = 5, min_readings: int = 3, inset: float = 0.0
+    ) -> None:
+        if baseline_s <= 0 or not 1 <= min_readings <= readings:
+            raise ValueError(
+                f"baseline_s must be > 0 and 1 <= min_readings <= readings, got {baseline_s}, "
+                f"{min_readings}, {readings}"
+            )
+        self.baseline_s = baseline_s
+        self.readings = readings
+        self.min_readings = min_readings
+        # The patch is the box less this share of its size on each side: a detector's box is
+        # looser than the vehicle, and the road beside and under it flows outwards faster than the
+        # vehicle grows (on the real nc03 clip a receding car's whole box read a TTC of 1 s).
+        self.inset = inset
+        self._recent: deque[tuple[float, np.ndarray]] = deque()
+        self._history: dict[int, deque[float]] = {}
+
+    def update(
+        self,
+        time_s: float,
+        gray: np.ndarray,
+        tracking: TrackingResult,
+        columns: tuple[float, float] | None = None,
+        horizon_row: float | None = None,
+    ) -> dict[int, float | None]:
+        """This frame (grey, the tracks' pixels) and its tracks; returns {track id: rate or None}.
+        Only boxes overlapping ``columns`` (x0, x1 px) with their bottom below ``horizon_row`` are
+        read (each reading costs ~1.5 ms): the ego corridor lies in the middle half of the image
+        at any distance, and a vehicle stands on the road."""
+        while len(self._recent) > 1 and self._recent[1][0] <= time_s - self.baseline_s:
+            self._recent.popleft()
+        before = None
+        if self._recent and time_s - self._recent[0][0] >= 0.5 * self.baseline_s:
+            before = self._recent[0] if self._recent[0][1].shape == gray.shape else None
+        rates: dict[int, float | None] = {}
+        for track in tracking.tracks:
+            history = self._history.setdefault(track.track_id, deque(maxlen=self.readings))
+            x0, _, x1, bottom = track.box
+            wanted = (columns is None or (x1 > columns[0] and x0 < columns[1])) and (
+                horizon_row is None or bottom > horizon_row
+            )
+            if track.missed == 0 and before is not None and wanted:
+                x0, y0, x1, y1 = track.box
+                dx, dy = self.inset * (x1 - x0), self.inset * (y1 - y0)
+                inner = (x0 + dx, y0 + dy, x1 - dx, y1 - dy)
+                change = scale_change(before[1], gray, inner, time_s - before[0])
+                if change is not None:
+                    history.append(change.expansion_rate)
+            rates[track.track_id] = float(np.median(history)) if len(history) >= self.min_readings else None
+        for track_id in tracking.dropped_ids:
+            self._history.pop(track_id, None)
+        self._recent.append((time_s, gray))
+        return rates
