@@ -71,6 +71,20 @@ def approach(seed: int, n_frames: int | None) -> Scenario:
     return replace(scenario, n_frames=n_frames)
 
 
+def stopped_lead(seed: int, n_frames: int | None) -> Scenario:
+    """NHTSA's first FCW confirmation test: a car stopped in the ego lane 100 m (5 s) ahead of the
+    ego at 20 m/s; a car in the left lane. By default the drive ends at the collision."""
+    scenario = approach(seed, None)
+    lead = replace(scenario.vehicles[0], rel_speed_mps=-20.0, gap_m=100.0)
+    scenario = replace(
+        scenario, name="stopped_lead", vehicles=(lead, *scenario.vehicles[1:]), n_frames=10_000
+    )
+    if n_frames is None:
+        hit = collision_frame(scenario)
+        n_frames = 300 if hit is None else hit + 1
+    return replace(scenario, n_frames=n_frames)
+
+
 def receding(seed: int, n_frames: int | None) -> Scenario:
     """Lead car pulling away; a truck in the right lane slowly closing."""
     rng = np.random.default_rng(seed)
@@ -369,6 +383,7 @@ def fcw_pitching(seed: int, n_frames: int | None) -> Scenario:
 
 SCENARIOS: dict[str, Callable[[int, int | None], Scenario]] = {
     "approach": approach,
+    "stopped_lead": stopped_lead,
     "receding": receding,
     "cut_in": cut_in,
     "overtaking": overtaking,
