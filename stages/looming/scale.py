@@ -11,10 +11,11 @@ Why not the box width: a detector's boxes of a car 50 m ahead (15-20 px at 640 p
 by 1-2 px, and the width's expansion rate then read -0.3 to 0.5 per second from frame to frame
 on the rendered stopped-lead drives, against a true 0.35-0.4. Matching the pixels inside the box
 uses all of them: the current patch is compared with the earlier frame magnified by each s of a
-grid about the box centre, each at its best shift of up to ``shift`` px (the centre of
-magnification and the box's own jitter), and s is refined by a parabola through the best three.
-On the same drives, with the true boxes, the rate came within 10 % of the truth from 50 m on
-(the table in ``tests/test_scale.py``).
+grid about the box centre (coarse, then fine), each at its best shift of up to ``shift`` px (the
+centre of magnification and the box's own jitter; the best shift's cost refined between pixels),
+and s is refined by a parabola through the best three. On the same drives, with the true boxes,
+the median of five readings came within 10 % of the true rate on 80 % of the frames from 60 m on
+(``tests/test_scale.py``).
 """
 
 from __future__ import annotations
