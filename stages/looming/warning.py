@@ -255,7 +255,17 @@ def expansion_centre(track: Track, observations: int, rate: float) -> float | No
     """``impact_column`` for a box whose size is a detector's jitter: the column x0 its image
     expands about, from the centre's least-squares velocity v (px/s, over the last
     ``observations``) and the scale-change rate r (1/s, ``stages.looming.scale``): a point at x
-    moves at r (x - x0), so x0 = x_c - v / r. None without times or growth."""
+    moves at r (x - x0), so x0 = x_c - v / r. None without times or growth.
+
+    The "scale" rule fits v over the last 1 s and takes x_c at the current box. For a target
+    that also moves sideways this is biased: its image speeds up as it nears, so the 1 s velocity
+    is low. For the oncoming car of ``tests/test_warning.py`` (25 m/s, 2.9 m to the left), x0 came
+    25 px towards the car at 30 m, which puts it more in the path, not less.
+
+    The unbiased form takes v over the 1/3 s the rate is read over, and x_c at that window's
+    middle; it came within 0.5 px there. On the real nc07 clip, though, it put the passing van in
+    the corridor for 31 frames. Its near side passes 1.1-1.55 m from the camera's line, within
+    the 1 m half-width plus the noise of a 1/3 s velocity, so it is not used."""
     if track.times is None or rate <= 0:
         return None
     times = np.asarray(track.times[-observations:], dtype=np.float64)
