@@ -59,16 +59,21 @@ def _frames(n_frames: int | None, default: int) -> int:
     return default if n_frames is None else n_frames
 
 
+def _until_collision(scenario: Scenario, n_frames: int | None) -> Scenario:
+    """``scenario`` with ``n_frames``, or by default up to its collision frame (300 without one)."""
+    if n_frames is None:
+        hit = collision_frame(scenario)
+        n_frames = 300 if hit is None else hit + 1
+    return replace(scenario, n_frames=n_frames)
+
+
 def approach(seed: int, n_frames: int | None) -> Scenario:
     """Lead car in the ego lane closing at a constant speed; by default the drive ends at the collision."""
     rng = np.random.default_rng(seed)
     lead = car(rng, 1, gap_m=float(rng.uniform(37.0, 43.0)), rel_speed_mps=-float(rng.uniform(7.0, 9.0)))
     other = car(rng, 2, gap_m=float(rng.uniform(50.0, 65.0)), rel_speed_mps=1.0, lateral_m=-3.5)
     scenario = Scenario("approach", seed=seed, n_frames=10_000, ego_speed_mps=20.0, vehicles=(lead, other))
-    if n_frames is None:
-        hit = collision_frame(scenario)
-        n_frames = 300 if hit is None else hit + 1
-    return replace(scenario, n_frames=n_frames)
+    return _until_collision(scenario, n_frames)
 
 
 def stopped_lead(seed: int, n_frames: int | None) -> Scenario:
@@ -79,10 +84,7 @@ def stopped_lead(seed: int, n_frames: int | None) -> Scenario:
     scenario = replace(
         scenario, name="stopped_lead", vehicles=(lead, *scenario.vehicles[1:]), n_frames=10_000
     )
-    if n_frames is None:
-        hit = collision_frame(scenario)
-        n_frames = 300 if hit is None else hit + 1
-    return replace(scenario, n_frames=n_frames)
+    return _until_collision(scenario, n_frames)
 
 
 def receding(seed: int, n_frames: int | None) -> Scenario:
