@@ -353,3 +353,27 @@ def test_a_detectors_target_is_judged_by_its_scale_change_alone() -> None:
     assert _scale_warning(wide, rate) is None
     assert _scale_warning(lambda t: car_box(55.0 - 20.0 * t, 3.5), rate) is None
     assert _scale_warning(approaching, lambda t: None) is None
+
+
+def test_a_vehicle_seen_late_is_judged_after_scale_min_age_s() -> None:
+    """A vehicle first seen 40 m ahead closing at 20 m/s (TTC 2 s at first sight: one that turns
+    or cuts in). With the whole 1 s trend asked before judging, the warning comes at a TTC of
+    0.87 s; with ``scale_min_age_s`` 0.67 s (improved.toml) the track is judged from its 20th
+    frame over all it has, and the warning comes at 1.2 s. The growth and bottom tests still hold
+    on the younger track: a box growing about a fixed bottom is not judged."""
+    late = lambda t: car_box(40.0 - 20.0 * t)  # noqa: E731
+    rate = lambda t: 20.0 / (40.0 - 20.0 * t)  # noqa: E731
+    whole = _scale_warning(late, rate)
+    young = _scale_warning(late, rate, scale_min_age_s=0.67)
+    assert whole is not None and young is not None
+    ttc_whole, ttc_young = 2.0 - whole / 30.0, 2.0 - young / 30.0
+    assert ttc_whole == pytest.approx(0.867, abs=0.02)
+    # Frame 19 is the track's 20th (0.67 s at 30 fps); the sixth frame in a row warns: frame 24.
+    assert young == 19 + 5 and ttc_young == pytest.approx(1.2, abs=0.02)
+
+    def tipping(t: float) -> tuple[float, ...]:
+        x0, y0, x1, y1 = car_box(18.0)
+        grow = 1.0 + 0.5 * t
+        return (x0 - 10 * t, y1 - (y1 - y0) * grow, x1 + 10 * t, y1)
+
+    assert _scale_warning(tipping, lambda t: 1.0 / 0.9, scale_min_age_s=0.67) is None

@@ -87,7 +87,9 @@ per-second and metric forms of the thresholds):
 - "scale" (ours, ``improved``): targets a detector proposed (``stages.detector``, tracked like the
   foreground's) are judged by their image's scale change alone (``stages.looming.scale``,
   Dagan et al. 2004): in the gate and the corridor, ln(s) / dt above ``expansion_min`` (1 / TTC
-  over 1/3 s). The road-plane foreground sees a vehicle by the band its motion along the road
+  over 1/3 s), the box's width growing and its bottom coming down over the last
+  ``scale_trend_s`` (or all of a track younger than that, once ``scale_min_age_s`` old). The
+  road-plane foreground sees a vehicle by the band its motion along the road
   uncovers, so a stopped car, which moves with the road, showed no pixel until ~0.4 s before
   the collision; its appearance shows it from 100 m. The network and motion rules are not asked
   of these targets: their boxes are the detector's, not the network's foreground.
@@ -122,6 +124,11 @@ class CollisionWarningParams:
     # and asks the box's width to have grown significantly over the last ``scale_trend_s``.
     max_width: float = 0.5
     scale_trend_s: float = 1.0
+    # How old a detector's track must be before the "scale" rule judges it (ours; 0 = the whole
+    # ``scale_trend_s``). Younger than the trend window, its trends are tested over all it has: a
+    # vehicle that turns or cuts in is seen ~1-1.5 s before impact, and a track must not spend it
+    # all proving its trend (improved.toml says what chose 0.67 s).
+    scale_min_age_s: float = 0.0
     # Where a target must be to be judged: "horizon" (its box spans the horizon row), "ground"
     # (it stands on the road and is at least ``min_height_m`` tall there), or "none".
     gate: str = "horizon"
@@ -184,6 +191,11 @@ class CollisionWarningParams:
             raise ValueError("T_seconds, min_age_s, expansion_min, reference_width and hold_s must be >= 0")
         if self.min_height_plain_m < 0:
             raise ValueError(f"min_height_plain_m must be >= 0, got {self.min_height_plain_m}")
+        if self.scale_min_age_s < 0 or self.scale_trend_s <= 0:
+            raise ValueError(
+                "scale_min_age_s must be >= 0 and scale_trend_s > 0, "
+                f"got {self.scale_min_age_s}, {self.scale_trend_s}"
+            )
         if self.sigma_A_tau_s <= 0 or self.min_height_m <= 0:
             raise ValueError("sigma_A_tau_s and min_height_m must be positive")
 
@@ -257,7 +269,8 @@ def expansion_centre(track: Track, observations: int, rate: float) -> float | No
     ``observations``) and the scale-change rate r (1/s, ``stages.looming.scale``): a point at x
     moves at r (x - x0), so x0 = x_c - v / r. None without times or growth.
 
-    The "scale" rule fits v over the last 1 s and takes x_c at the current box. For a target
+    The "scale" rule fits v over the last 1 s (all of a younger track) and takes x_c at the
+    current box. For a target
     that also moves sideways this is biased: its image speeds up as it nears, so the 1 s velocity
     is low. For the oncoming car of ``tests/test_warning.py`` (25 m/s, 2.9 m to the left), x0 came
     25 px towards the car at 30 m, which puts it more in the path, not less.
@@ -490,6 +503,7 @@ class CollisionWarner:
         min_age = self._frames(p.min_age_s, p.min_age)
         hold = self._frames(p.T_seconds, p.T)
         trend = self._frames(p.scale_trend_s, 30)
+        scale_age = self._frames(p.scale_min_age_s, trend) if p.scale_min_age_s > 0 else trend
         streak: dict[int, int] = {}
         assessments = []
         scale_rates = scale_rates or {}
@@ -499,8 +513,10 @@ class CollisionWarner:
             in_gate = track.missed == 0 and self._in_gate(track)
             proposed = track.track_id in scale_rates
             rate = scale_rates.get(track.track_id)
+            # A detector's track is judged once scale_age old, its trends over up to ``trend``.
+            window = min(trend, track.age)
             if proposed:
-                in_path = in_gate and rate is not None and self._towards(track, min_age, rate, trend)
+                in_path = in_gate and rate is not None and self._towards(track, min_age, rate, window)
             else:
                 in_path = in_gate and self._towards(track, min_age)
             if proposed:
@@ -511,9 +527,9 @@ class CollisionWarner:
                     and rate > p.expansion_min
                     and not self._clipped(track)
                     and not self._too_wide(track)
-                    and track.age >= trend
-                    and self._growth_is_significant(track, trend)
-                    and self._bottom_descends(track, trend)
+                    and track.age >= scale_age
+                    and self._growth_is_significant(track, window)
+                    and self._bottom_descends(track, window)
                 ):
                     reason = "scale"
             elif in_gate:
