@@ -270,10 +270,10 @@ def expansion_centre(track: Track, observations: int, rate: float) -> float | No
     moves at r (x - x0), so x0 = x_c - v / r. None without times or growth.
 
     The "scale" rule fits v over the last 1 s (all of a younger track) and takes x_c at the
-    current box. For a target
-    that also moves sideways this is biased: its image speeds up as it nears, so the 1 s velocity
-    is low. For the oncoming car of ``tests/test_warning.py`` (25 m/s, 2.9 m to the left), x0 came
-    25 px towards the car at 30 m, which puts it more in the path, not less.
+    current box. For a target that also moves sideways this is biased: its image speeds up as it
+    nears, so the 1 s velocity is low. For the oncoming car of ``tests/test_warning.py`` (25 m/s,
+    2.9 m to the left), x0 came 25 px towards the car at 30 m, which puts it more in the path,
+    not less.
 
     The unbiased form takes v over the 1/3 s the rate is read over, and x_c at that window's
     middle; it came within 0.5 px there. On the real nc07 clip, though, it put the passing van in
