@@ -84,3 +84,28 @@ def test_the_rate_of_a_rendered_stopped_car_is_its_inverse_ttc() -> None:
         errors.append(abs(rate / true_rate - 1.0))
     assert len(errors) >= 30
     assert np.mean(np.array(errors) <= 0.10) >= 0.8, np.round(errors, 3)
+
+
+def test_a_tracks_rate_expires_when_its_readings_stop() -> None:
+    """A textured box magnified 1 % a frame (a true rate of ln(1.01) x 30 = 0.30 /s) has a rate
+    while its match succeeds. Then the frame turns a flat grey: once the frame 1/3 s back is flat
+    too, no scale matches better than another and every reading fails. With ``max_age_s`` 0.67 s
+    the last rate is gone 0.67 s after the last reading, where without it the rate stands for as
+    long as the track lives."""
+    fps, box = 30.0, (130.0, 90.0, 190.0, 150.0)
+    centre = ((box[0] + box[2]) / 2, (box[1] + box[3]) / 2)
+    base = _texture(3)
+    expiring, standing = ScaleRates(baseline_s=0.33, max_age_s=0.67), ScaleRates(baseline_s=0.33)
+    tracker = TargetTracker(TrackerParams(), image_size=(base.shape[1], base.shape[0]))
+    seen: dict[str, list[float | None]] = {"expiring": [], "standing": []}
+    for index in range(90):
+        frame = _magnified(base, 1.01**index, centre) if index < 30 else np.full_like(base, 128)
+        tracked = tracker.update(np.array([box]), time_s=index / fps)
+        track_id = tracked.tracks[0].track_id
+        seen["expiring"].append(expiring.update(index / fps, frame, tracked)[track_id])
+        seen["standing"].append(standing.update(index / fps, frame, tracked)[track_id])
+    assert seen["expiring"][29] == pytest.approx(np.log(1.01) * fps, rel=0.1)
+    # From frame 40 both frames are flat: no reading. 0.67 s (20 frames) on, fewer than 3 are left.
+    assert seen["expiring"][40] is not None
+    assert all(rate is None for rate in seen["expiring"][61:])
+    assert all(rate is not None for rate in seen["standing"][29:])

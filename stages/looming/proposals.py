@@ -62,16 +62,24 @@ class ScaleRates:
     """Each track's scale-change rate: its current box's pixels against the frame ``baseline_s``
     back (the newest at least that old), the median of its last ``readings`` readings once it has
     ``min_readings``. One reading is noisy (+-10 % from 50 m on the rendered drives, single
-    readings up to +45 %); the median of five is not swayed by one."""
+    readings up to +45 %); the median of five is not swayed by one. Readings older than
+    ``max_age_s`` are dropped: a box whose match fails frame after frame (out of the scales
+    searched, or too small) would otherwise keep its last rate for as long as it lives."""
 
     def __init__(
-        self, baseline_s: float = 0.33, readings: int = 5, min_readings: int = 3, inset: float = 0.0
+        self,
+        baseline_s: float = 0.33,
+        readings: int = 5,
+        min_readings: int = 3,
+        inset: float = 0.0,
+        max_age_s: float = 0.0,
     ) -> None:
-        if baseline_s <= 0 or not 1 <= min_readings <= readings:
+        if baseline_s <= 0 or not 1 <= min_readings <= readings or max_age_s < 0:
             raise ValueError(
-                f"baseline_s must be > 0 and 1 <= min_readings <= readings, got {baseline_s}, "
-                f"{min_readings}, {readings}"
+                f"baseline_s must be > 0, 1 <= min_readings <= readings and max_age_s >= 0, got "
+                f"{baseline_s}, {min_readings}, {readings}, {max_age_s}"
             )
+        self.max_age_s = max_age_s  # 0: readings never expire
         self.baseline_s = baseline_s
         self.readings = readings
         self.min_readings = min_readings
@@ -80,7 +88,7 @@ class ScaleRates:
         # vehicle grows (on the real nc03 clip a receding car's whole box read a TTC of 1 s).
         self.inset = inset
         self._recent: deque[tuple[float, np.ndarray]] = deque()
-        self._history: dict[int, deque[float]] = {}
+        self._history: dict[int, deque[tuple[float, float]]] = {}  # (time, rate) per track
 
     def update(
         self,
@@ -112,8 +120,12 @@ class ScaleRates:
                 inner = (x0 + dx, y0 + dy, x1 - dx, y1 - dy)
                 change = scale_change(before[1], gray, inner, time_s - before[0])
                 if change is not None:
-                    history.append(change.expansion_rate)
-            rates[track.track_id] = float(np.median(history)) if len(history) >= self.min_readings else None
+                    history.append((time_s, change.expansion_rate))
+            while self.max_age_s > 0 and history and history[0][0] < time_s - self.max_age_s:
+                history.popleft()
+            rates[track.track_id] = (
+                float(np.median([rate for _, rate in history])) if len(history) >= self.min_readings else None
+            )
         for track_id in tracking.dropped_ids:
             self._history.pop(track_id, None)
         self._recent.append((time_s, gray))

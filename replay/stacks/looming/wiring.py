@@ -294,6 +294,7 @@ class DetectionsParams(DetectorParams):
     scale_baseline_s: float = 0.33  # the scale change against the frame this long before
     scale_readings: int = 5  # a track's rate is the median of its last readings ...
     min_readings: int = 3  # ... once it has this many
+    reading_max_age_s: float = 0.0  # readings older than this are dropped (0: never)
 
     def __post_init__(self) -> None:
         super().__post_init__()
@@ -303,7 +304,9 @@ class DetectionsParams(DetectorParams):
                 f"band must be [x0, x1, y0, y1] with 0 <= x0 < x1 <= 1 and y0 < y1, got {self.band}"
             )
         object.__setattr__(self, "band", band)
-        ScaleRates(self.scale_baseline_s, self.scale_readings, self.min_readings)  # checks them
+        ScaleRates(  # checks them
+            self.scale_baseline_s, self.scale_readings, self.min_readings, max_age_s=self.reading_max_age_s
+        )
 
 
 def _band(
@@ -322,7 +325,12 @@ def _detections(params: DetectionsParams, earlier: dict[str, Any]) -> StageRunne
     detector = load_detector(base, earlier.get("_source"))  # a bad model fails before any frame
     tracker_params = replace(earlier.get("tracking") or TrackerParams(), match_distance=params.match_distance)
     tracker: dict[str, TargetTracker] = {}
-    rates = ScaleRates(params.scale_baseline_s, params.scale_readings, params.min_readings)
+    rates = ScaleRates(
+        params.scale_baseline_s,
+        params.scale_readings,
+        params.min_readings,
+        max_age_s=params.reading_max_age_s,
+    )
 
     def run(ctx: FrameContext) -> DetectedTargets:
         roi = _band(params, ctx.camera, ctx.frame.image.shape) if params.input_mode == "lane_roi" else None
