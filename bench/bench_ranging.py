@@ -13,6 +13,17 @@ from the bounds (90 % / 90 % / 95 %).
     python bench/bench_ranging.py --seeds 1 2         # also drives rendered here (about 1 min each)
     python bench/bench_ranging.py --model PATH --format yolox   # another detector (e.g. YOLOX-Nano)
     python bench/bench_ranging.py --variant FILE --drives A.mcap B.mcap   # another variant, other drives
+    python bench/bench_ranging.py --bottoms           # also each vehicle's box-bottom error
+    python bench/bench_ranging.py --scale-ttc         # also t_C from the true boxes' scale change
+
+``--bottoms`` prints, per true vehicle within 30 m, the tracked detector box's bottom row minus
+the true one (px): its mean, median, spread and lag-1 autocorrelation over consecutive frames. A
+bias that changes sign from vehicle to vehicle, and errors that persist from frame to frame, are
+what neither a filter over time nor one calibration can take out.
+
+``--scale-ttc`` asks whether t_C could come from the scale change of a vehicle's pixels instead
+(seed 000's ``stages.looming.scale``, no range needed): each true box against the frame 1/3 s
+back, the median of its last five readings as 1 / t_C, scored like the stack's t_C.
 """
 
 from __future__ import annotations
@@ -65,7 +76,73 @@ def _with_detector(variant: Variant, model: str, fmt: str) -> Variant:
     return replace(variant, stages=stages)
 
 
-def measure(path: Path, variant: Variant) -> dict[tuple[str, str], tuple[float, float, float, int]]:
+def bottom_errors(matches: list, max_distance_m: float = 30.0) -> dict[int, np.ndarray]:  # type: ignore[type-arg]
+    """Per true vehicle id: rows of (frame, true distance, box bottom error px, true box height px)."""
+    rows: dict[int, list[tuple[float, float, float, float]]] = {}
+    for m in matches:
+        if 0 < m.truth.distance_m <= max_distance_m:
+            x0, y0, x1, y1 = m.truth.box_xyxy
+            rows.setdefault(m.truth.track_id, []).append(
+                (m.frame, m.truth.distance_m, m.estimate.box[3] - y1, y1 - y0)
+            )
+    return {k: np.array(sorted(v)) for k, v in rows.items()}
+
+
+def print_bottoms(label: str, errors: dict[int, np.ndarray]) -> None:
+    for vehicle, rows in sorted(errors.items()):
+        if len(rows) < 5:
+            continue
+        frames, distance, error, height = rows.T
+        follows = np.diff(frames) == 1
+        lag1 = float("nan")
+        if follows.sum() > 3:
+            lag1 = float(np.corrcoef(error[:-1][follows], error[1:][follows])[0, 1])
+        spread = f"{error.mean():+.2f} | {np.median(error):+.2f} | {error.std():.2f} | {lag1:.2f}"
+        print(
+            f"| {label} | {vehicle} | {distance.min():.0f}-{distance.max():.0f} m "
+            f"| {np.median(height):.0f} px | {spread} | {len(rows)} |"
+        )
+
+
+def scale_ttc(path: Path) -> tuple[float, int]:
+    """Share of readings within 10 % of the true TTC (< 4 s) from the scale change of the true
+    boxes' pixels, the median of each vehicle's last five; and their number."""
+    import cv2
+
+    from stages.looming.scale import scale_change
+
+    recent: list[tuple[float, np.ndarray]] = []
+    history: dict[int, list[float]] = {}
+    within = []
+    for frame in open_recording(path).frames():
+        grey = cv2.cvtColor(frame.image, cv2.COLOR_BGR2GRAY) if frame.image.ndim == 3 else frame.image
+        now = frame.timestamp_ns / 1e9
+        recent = [(t, g) for t, g in recent if t >= now - 0.34] + [(now, grey)]
+        then, earlier = recent[0]
+        truth = frame.ground_truth
+        if truth is None or now - then < 0.3:
+            continue
+        for vehicle in truth.objects:
+            x0, _, x1, _ = vehicle.box_xyxy
+            if not vehicle.visible or vehicle.ttc_s is None or not 0 < vehicle.ttc_s < 4.0:
+                continue
+            if x0 <= 1 or x1 >= grey.shape[1] - 1:
+                continue  # cut by the image's side
+            change = scale_change(earlier, grey, vehicle.box_xyxy, now - then)
+            if change is None:
+                continue
+            readings = history.setdefault(vehicle.track_id, [])
+            readings.append(change.expansion_rate)
+            if len(readings) >= 3:
+                rate = float(np.median(readings[-5:]))
+                ttc = 1.0 / rate if rate > 0 else np.inf
+                within.append(abs(ttc - vehicle.ttc_s) / vehicle.ttc_s <= 0.10)
+    return (float(np.mean(within)) if within else float("nan")), len(within)
+
+
+def measure(
+    path: Path, variant: Variant, bottoms: dict[str, dict[int, np.ndarray]] | None = None
+) -> dict[tuple[str, str], tuple[float, float, float, int]]:
     recording = open_recording(path)
     camera = recording.camera
     assert camera is not None, f"{path}: a synthetic drive carries its camera"
@@ -95,6 +172,8 @@ def measure(path: Path, variant: Variant) -> dict[tuple[str, str], tuple[float, 
             )
             matches[(boxes, pitch_source)] += match_objects(risk, truth)
             agree[(boxes, pitch_source)].append(risk.level == true_level)
+    if bottoms is not None:
+        bottoms[str(path)] = bottom_errors(matches[("detector", "true")])
     out = {}
     for way in WAYS:
         distance = relative_distance_errors(matches[way])
@@ -119,6 +198,8 @@ def main() -> int:
     parser.add_argument(
         "--drives", nargs="*", default=None, help="synthetic drives (.mcap) instead of the bundled"
     )
+    parser.add_argument("--bottoms", action="store_true", help="also each vehicle's box-bottom error")
+    parser.add_argument("--scale-ttc", action="store_true", help="also t_C from the true boxes' scale change")
     args = parser.parse_args()
     variant = load_variant(args.variant)
     if args.model:
@@ -141,10 +222,24 @@ def main() -> int:
             "| t_C within 10 % (TTC < 4 s) | W_C = truth | ranges |"
         )
         print("|---|---|---|---|---|---|---|")
+        bottoms: dict[str, dict[int, np.ndarray]] = {}
         for label, path in drives:
-            for (boxes, pitch), (d5, t10, level, n) in measure(path, variant).items():
+            for (boxes, pitch), (d5, t10, level, n) in measure(path, variant, bottoms).items():
                 ttc = "-" if np.isnan(t10) else f"{t10:.0%}"
                 print(f"| {label} | {boxes} | {pitch} | {d5:.0%} | {ttc} | {level:.1%} | {n} |")
+        if args.bottoms:
+            print("\nthe tracked detector box's bottom minus the true bottom, px, vehicles within 30 m")
+            print("| drive | vehicle | distances | box height | mean | median | std | lag-1 | frames |")
+            print("|---|---|---|---|---|---|---|---|---|")
+            for label, path in drives:
+                print_bottoms(label, bottoms[str(path)])
+        if args.scale_ttc:
+            print("\nt_C from the scale change of the true boxes' pixels (1/3 s, median of five)")
+            print("| drive | t_C within 10 % (TTC < 4 s) | readings |")
+            print("|---|---|---|")
+            for label, path in drives:
+                share, count = scale_ttc(path)
+                print(f"| {label} | {'-' if np.isnan(share) else f'{share:.0%}'} | {count} |")
     print("bounds: 90 % / 90 % / 95 % (the issue)")
     return 0
 
