@@ -304,7 +304,11 @@ class DetectionsParams(DetectorParams):
                 f"band must be [x0, x1, y0, y1] with 0 <= x0 < x1 <= 1 and y0 < y1, got {self.band}"
             )
         object.__setattr__(self, "band", band)
-        ScaleRates(  # checks them
+        self.scale_rates()  # checks the scale parameters before any frame
+
+    def scale_rates(self) -> ScaleRates:
+        """A fresh per-track scale-rate estimator with these parameters."""
+        return ScaleRates(
             self.scale_baseline_s, self.scale_readings, self.min_readings, max_age_s=self.reading_max_age_s
         )
 
@@ -325,12 +329,7 @@ def _detections(params: DetectionsParams, earlier: dict[str, Any]) -> StageRunne
     detector = load_detector(base, earlier.get("_source"))  # a bad model fails before any frame
     tracker_params = replace(earlier.get("tracking") or TrackerParams(), match_distance=params.match_distance)
     tracker: dict[str, TargetTracker] = {}
-    rates = ScaleRates(
-        params.scale_baseline_s,
-        params.scale_readings,
-        params.min_readings,
-        max_age_s=params.reading_max_age_s,
-    )
+    rates = params.scale_rates()
 
     def run(ctx: FrameContext) -> DetectedTargets:
         roi = _band(params, ctx.camera, ctx.frame.image.shape) if params.input_mode == "lane_roi" else None
@@ -345,11 +344,12 @@ def _detections(params: DetectionsParams, earlier: dict[str, Any]) -> StageRunne
             tracker["tracker"] = TargetTracker(
                 tracker_params.at_width(gray.shape[1]), image_size=gray.shape[::-1]
             )
-        tracked = tracker["tracker"].update(found.boxes.reshape(-1, 4), time_s=time_s(ctx))
+        now = time_s(ctx)
+        tracked = tracker["tracker"].update(found.boxes.reshape(-1, 4), time_s=now)
         height, width = gray.shape
         columns = (params.band[0] * width, params.band[1] * width)
         horizon = ctx.camera.horizon_row() if ctx.camera is not None else None
-        by_id = rates.update(time_s(ctx), gray, tracked, columns, horizon)
+        by_id = rates.update(now, gray, tracked, columns, horizon)
         scale_rates = {track_id + DETECTION_ID_OFFSET: rate for track_id, rate in by_id.items()}
         return DetectedTargets(found, offset_ids(tracked), scale_rates)
 
