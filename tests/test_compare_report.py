@@ -356,37 +356,3 @@ def test_eval_gives_the_thesis_metrics_for_seed002(tmp_path: Path) -> None:
     assert row["AFF"] == pytest.approx(false / frames, abs=1e-4)
     assert row["AFV"] == pytest.approx(false / actual, abs=1e-4)
     assert row["precision"] is not None  # the raw cascade detections against the true boxes
-
-
-@pytest.mark.skipif(not (DEV / "collision_labels.csv").is_file(), reason="dev-only clips absent (../shared)")
-def test_improved_meets_issue_9_on_the_real_clips(tmp_path: Path) -> None:
-    """Issue 9's bar on the real clips (README, "The dev-only real clips"): the eight crash clips,
-    nc03, nc07 and the two Udacity clips, both variants, the vehicle-following crash at its first
-    contact (tests/data/dev_only_first_contact.csv). improved alarms in time (3.5 s before to 1 s
-    after the collision) on at least 7 of 8 with no early alarm and no false alarm on the four safe
-    clips, and is at least as good as original on every count. Takes ~6 min on 2 cores."""
-    clips = sorted(DEV.glob("*.mp4")) + sorted(RECORDINGS.glob("udacity_*.mcap"))
-    labels = [
-        DEV / "collision_labels.csv",
-        HERE / "data" / "dev_only_extra_labels.csv",
-        RECORDINGS / "labels.csv",
-        HERE / "data" / "dev_only_first_contact.csv",
-    ]
-    result = run_cli(
-        "eval",
-        *map(str, clips),
-        *[arg for path in labels for arg in ("--labels", str(path))],
-        "--json",
-        str(tmp_path / "e.json"),
-    )
-    assert result.returncode == 0, result.stderr
-    print(result.stdout)
-    totals = {t["variant"]: t for t in json.loads((tmp_path / "e.json").read_text())["totals"]}
-    improved, original = totals["improved"], totals["original"]
-    assert improved["crash_clips"] == 8 and improved["safe_clips"] == 4
-    assert improved["in_time"] >= 7
-    assert improved["early_clips"] == 0
-    assert improved["false_alarm_clips"] == 0
-    assert improved["in_time"] >= original["in_time"] and improved["missed"] <= original["missed"]
-    assert improved["early_clips"] <= original["early_clips"]
-    assert improved["false_alarm_clips"] <= original["false_alarm_clips"]

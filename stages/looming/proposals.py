@@ -30,6 +30,9 @@ class DetectedTargets:
     # Per live track id: the median scale-change rate ln(s) / dt of its last readings, per second
     # (1 / TTC), or None while it has too few.
     scale_rates: dict[int, float | None] = field(default_factory=dict)
+    # Per track with a rate: the standard error of that median, per second, and the readings it
+    # is the median of (``ScaleRates.spread``): how far one can trust it.
+    scale_spread: dict[int, tuple[float, int]] = field(default_factory=dict)
 
 
 def one_box_per_vehicle(found: Detections, iou_threshold: float) -> Detections:
@@ -56,6 +59,18 @@ def offset_ids(result: TrackingResult, offset: int = DETECTION_ID_OFFSET) -> Tra
         new_ids=tuple(i + offset for i in result.new_ids),
         dropped_ids=tuple(i + offset for i in result.dropped_ids),
     )
+
+
+def median_standard_error(values: np.ndarray) -> float:
+    """How far the median of a track's readings may be off: their spread, 1.4826 times the median
+    absolute deviation (one wild reading does not widen it), not divided by sqrt(n). Successive
+    readings are a frame apart over the same 1/3 s baseline, so five of them are about one
+    independent measurement (on the rendered stopped lead, an error divided by sqrt(5) left the
+    truth outside one standard error on 20 of 40 frames)."""
+    values = np.asarray(values, dtype=np.float64)
+    if len(values) < 2:
+        return float("inf")
+    return 1.4826 * float(np.median(np.abs(values - np.median(values))))
 
 
 class ScaleRates:
@@ -89,6 +104,8 @@ class ScaleRates:
         self.inset = inset
         self._recent: deque[tuple[float, np.ndarray]] = deque()
         self._history: dict[int, deque[tuple[float, float]]] = {}  # (time, rate) per track
+        # Per track with a rate after the last update: (standard error of the median, readings).
+        self.spread: dict[int, tuple[float, int]] = {}
 
     def update(
         self,
@@ -108,6 +125,7 @@ class ScaleRates:
         if self._recent and time_s - self._recent[0][0] >= 0.5 * self.baseline_s:
             before = self._recent[0] if self._recent[0][1].shape == gray.shape else None
         rates: dict[int, float | None] = {}
+        self.spread = {}
         for track in tracking.tracks:
             history = self._history.setdefault(track.track_id, deque(maxlen=self.readings))
             x0, _, x1, bottom = track.box
@@ -123,9 +141,10 @@ class ScaleRates:
                     history.append((time_s, change.expansion_rate))
             while self.max_age_s > 0 and history and history[0][0] < time_s - self.max_age_s:
                 history.popleft()
-            rates[track.track_id] = (
-                float(np.median([rate for _, rate in history])) if len(history) >= self.min_readings else None
-            )
+            values = np.array([rate for _, rate in history])
+            rates[track.track_id] = float(np.median(values)) if len(history) >= self.min_readings else None
+            if rates[track.track_id] is not None:
+                self.spread[track.track_id] = (median_standard_error(values), len(values))
         for track_id in tracking.dropped_ids:
             self._history.pop(track_id, None)
         self._recent.append((time_s, gray))

@@ -93,6 +93,12 @@ per-second and metric forms of the thresholds):
   uncovers, so a stopped car, which moves with the road, showed no pixel until ~0.4 s before
   the collision; its appearance shows it from 100 m. The network and motion rules are not asked
   of these targets: their boxes are the detector's, not the network's foreground.
+- "ttc" (ours, ``improved_ttc``, issue 31; alone, in place of the three above): one TTC per
+  threat with its uncertainty, fused from the cues (``stages.looming.threat``); a threat warns
+  when P(TTC < ``ttc_max_s``) >= ``confidence`` for ``T_seconds``, and goes on counting while it is
+  over 0.5. The gate and the straight-ahead corridor stay tests (where a box is now is well
+  measured); its point of impact is a probability that scales the confidence (where it will be is
+  not). Every target that raises nothing says which test it failed (``TargetAssessment.failed``).
 """
 
 from __future__ import annotations
@@ -101,6 +107,17 @@ from dataclasses import dataclass
 
 import numpy as np
 
+from stages.looming.threat import (
+    RateEstimate,
+    TTCParams,
+    belongs_to,
+    box_cues,
+    confidence_under,
+    fuse,
+    impact_probability,
+    looming_evidence,
+    scale_cue,
+)
 from stages.looming.tracking import Track
 from stages.looming.units import scaled_to_width
 
@@ -170,6 +187,17 @@ class CollisionWarningParams:
     # standing on the road the rate is 1 / TTC; the band road-plane compensation leaves under a
     # vehicle (stages.looming.road) grows a little faster, so it errs towards warning.
     contact_check: bool = False
+    # The "ttc" rule (ours, issue 31; stages.looming.threat): one TTC per threat with its error,
+    # fused from the detector's scale change and the boxes' width and bottom; a threat warns when
+    # P(TTC < ttc_max_s) >= confidence for T_seconds.
+    ttc_max_s: float = 2.4
+    confidence: float = 0.9
+    cue_window_s: float = 1.0
+    min_observations: int = 4
+    edge_noise_px: float = 1.0
+    lgmd_weight: float = 0.5
+    scale_baseline_s: float = 0.33
+    impact_window_s: float = 0.33
 
     def __post_init__(self) -> None:
         if not 0.5 <= self.sigma_A < 1.0:
@@ -178,9 +206,14 @@ class CollisionWarningParams:
             raise ValueError(f"T must be >= 1, got {self.T}")
         if not 0.0 <= self.kappa <= 1.0:
             raise ValueError(f"kappa must be in [0, 1], got {self.kappa}")
-        unknown = set(self.rules) - {"field", "network", "motion", "scale"}
+        unknown = set(self.rules) - {"field", "network", "motion", "scale", "ttc"}
         if unknown or not self.rules:
-            raise ValueError(f"rules must be some of 'field', 'network', 'motion', 'scale', got {self.rules}")
+            raise ValueError(
+                f"rules must be some of 'field', 'network', 'motion', 'scale', 'ttc', got {self.rules}"
+            )
+        if "ttc" in self.rules and len(self.rules) > 1:
+            raise ValueError(f"the 'ttc' rule judges every target alone, got rules {self.rules}")
+        self.ttc_params()  # checks them
         if self.gate not in ("horizon", "ground", "none"):
             raise ValueError(f"gate must be 'horizon', 'ground' or 'none', got {self.gate!r}")
         if self.path_centre not in ("image", "impact", "both"):
@@ -201,7 +234,56 @@ class CollisionWarningParams:
 
     def at_width(self, width: int) -> CollisionWarningParams:
         """These parameters for frames ``width`` px wide."""
-        return scaled_to_width(self, width, lengths=("horizon_margin",))
+        return scaled_to_width(self, width, lengths=("horizon_margin", "edge_noise_px"))
+
+    def ttc_params(self) -> TTCParams:
+        return TTCParams(
+            ttc_max_s=self.ttc_max_s,
+            confidence=self.confidence,
+            window_s=self.cue_window_s,
+            min_observations=self.min_observations,
+            edge_noise_px=self.edge_noise_px,
+            lgmd_weight=self.lgmd_weight,
+            scale_baseline_s=self.scale_baseline_s,
+            impact_window_s=self.impact_window_s,
+        )
+
+
+# The tests a target can fail, in the order they are asked (``TargetAssessment.failed``).
+FAILED_TESTS = (
+    "unseen",  # its tracker did not see it this frame
+    "gate",  # not on the road below the horizon, or too flat for an obstacle there
+    "no reading",  # a detector's track with no scale reading yet
+    "path",  # outside the ego corridor (or its impact column is outside it)
+    "slow",  # closing slower than expansion_min (TTC over 1 / expansion_min)
+    "clipped",  # its box touches the image's side
+    "too wide",  # a detector's box wider than max_width of the image
+    "young",  # tracked for less than min_age (scale_min_age_s for a detector's track)
+    "trend",  # its width's growth is not significant
+    "descent",  # its bottom does not come down (a detector's track)
+    "closing",  # its bottom does not close as fast (contact_check)
+    "no rule",  # none of the variant's rules judges it
+    "fused",  # "ttc" rule: a foreground box under a detected vehicle, judged as part of its threat
+    "uncertain",  # "ttc" rule: its TTC may be under ttc_max_s, but not with the confidence asked
+)
+# The order each rule asks them in (how far a target got: the failure analysis of issue 31).
+TEST_ORDER = {
+    "motion": ("unseen", "gate", "no rule", "young", "path", "slow", "closing", "clipped", "trend"),
+    "scale": (
+        "unseen",
+        "gate",
+        "no reading",
+        "no rule",
+        "path",
+        "slow",
+        "clipped",
+        "too wide",
+        "young",
+        "trend",
+        "descent",
+    ),
+    "ttc": ("unseen", "fused", "gate", "no reading", "path", "too wide", "slow", "uncertain"),
+}
 
 
 @dataclass(frozen=True)
@@ -216,6 +298,15 @@ class TargetAssessment:
     # 1 / expansion rate: the target's time to collision from its growth, s (None: not closing)
     ttc_s: float | None = None
     in_path: bool = False  # in the gate and the ego corridor (or the direction test)
+    # The first test this target failed, when it is not dangerous (``FAILED_TESTS``): what a user
+    # reads to see why a vehicle raised nothing.
+    failed: str | None = None
+    # "ttc" rule: the TTC one standard error either side, the probability that it is under
+    # ttc_max_s, and the cues fused ("scale", "width", "bottom").
+    ttc_band_s: tuple[float, float] | None = None
+    confidence: float | None = None
+    cues: tuple[str, ...] = ()
+    cue_rates: tuple[float, ...] = ()  # each cue's 1 / TTC, per second, in the order of ``cues``
 
 
 @dataclass(frozen=True)
@@ -224,16 +315,34 @@ class CollisionWarning:
     sigma_A: float  # the dynamic threshold this frame
     targets: tuple[TargetAssessment, ...]
     warning_ids: tuple[int, ...]  # targets that raise the warning
+    ttc_threshold_s: float | None = None  # "ttc" rule: a threat warns when its TTC is under this
 
     @property
     def warning(self) -> bool:
         return self.level == 2
 
     @property
+    def most_urgent(self) -> TargetAssessment | None:
+        """ "ttc" rule: the in-path threat most likely to be under the threshold (ties: the nearer)."""
+        threats = [t for t in self.targets if t.in_path and t.confidence is not None and t.ttc_s is not None]
+        return max(threats, key=lambda t: (t.confidence, -t.ttc_s)) if threats else None
+
+    @property
     def ttc_s(self) -> float | None:
         """The shortest time to collision from growth among the targets in the ego path."""
         values = [t.ttc_s for t in self.targets if t.in_path and t.ttc_s is not None]
         return min(values) if values else None
+
+
+def _first_failed(
+    rule: str, checks: tuple[tuple[str, object], ...], in_path: bool
+) -> tuple[str | None, str | None, bool]:
+    """``rule`` when every check passes, else the name of the first that fails (a check is a bool
+    or a callable, asked only when the ones before it passed: the trend fits cost the most)."""
+    for name, check in checks:
+        if not (check() if callable(check) else check):
+            return None, name, in_path
+    return rule, None, in_path
 
 
 def _iou(a: tuple[float, float, float, float], b: tuple[float, float, float, float]) -> float:
@@ -430,6 +539,21 @@ class CollisionWarner:
             return track.expansion_rate > self.params.expansion_min
         return track.slope > self.params.slope_min
 
+    def _corridor_half_px(self, track: Track) -> float:
+        """The ego corridor's half width in px at the road distance of the box's bottom row."""
+        if self.horizon_row is None or not self.camera_height_m:
+            return 0.0
+        return (
+            self.params.path_half_width_m * max(track.box[3] - self.horizon_row, 0.0) / self.camera_height_m
+        )
+
+    def _in_corridor(self, track: Track, centre: float | None) -> bool:
+        """Does the box overlap the corridor about ``centre`` (None: no test)?"""
+        if centre is None or self.params.path_half_width_m <= 0 or self.horizon_row is None:
+            return True
+        half = self._corridor_half_px(track)
+        return track.box[0] < centre + half and track.box[2] > centre - half
+
     def _towards(
         self, track: Track, min_age: int = 0, scale_rate: float | None = None, trend: int = 0
     ) -> bool:
@@ -469,6 +593,198 @@ class CollisionWarner:
         rate = float(np.dot(t, np.log(below) - np.log(below).mean()) / np.dot(t, t))
         return rate > self.params.expansion_min
 
+    def _judge(
+        self,
+        track: Track,
+        output: float,
+        sigma_a: float,
+        proposed: bool,
+        rate: float | None,
+        min_age: int,
+        scale_age: int,
+        window: int,
+    ) -> tuple[str | None, str | None, bool]:
+        """Fig. 6 (and the "scale" rule) for one target: the rule that found it dangerous, else
+        the first test it failed (``FAILED_TESTS``); and whether it is in the ego path."""
+        p = self.params
+        if track.missed != 0:
+            return None, "unseen", False
+        if not self._in_gate(track):
+            return None, "gate", False
+        if proposed:
+            if rate is None:
+                return None, "no reading", False
+            in_path = self._towards(track, min_age, rate, window)
+            if "scale" not in p.rules:
+                return None, "no rule", in_path
+            checks = (
+                ("path", in_path),
+                ("slow", rate > p.expansion_min),
+                ("clipped", not self._clipped(track)),
+                ("too wide", not self._too_wide(track)),
+                ("young", track.age >= scale_age),
+                ("trend", lambda: self._growth_is_significant(track, window)),
+                ("descent", lambda: self._bottom_descends(track, window)),
+            )
+            return _first_failed("scale", checks, in_path)
+        in_path = self._towards(track, min_age)
+        if "network" in p.rules and output > sigma_a:
+            return "network", None, in_path
+        if "motion" not in p.rules:
+            return None, "no rule", in_path
+        checks = (
+            ("young", track.age >= min_age),
+            ("path", in_path),
+            ("slow", lambda: self._growing(track)),
+            ("closing", lambda: self._closing(track, min_age)),
+            ("clipped", lambda: not self._clipped(track)),
+            ("trend", lambda: self._growth_is_significant(track, min_age)),
+        )
+        return _first_failed("motion", checks, in_path)
+
+    def _threats(
+        self,
+        tracks: tuple[Track, ...],
+        behaviour: dict[int, float],
+        sigma_a: float,
+        scale_rates: dict[int, float | None],
+        scale_spread: dict[int, tuple[float, int]],
+        min_age: int,
+    ) -> tuple[list[TargetAssessment], dict[int, int]]:
+        """The "ttc" rule (``stages.looming.threat``): each detector's track with the foreground
+        boxes under it is one threat, each other foreground track another; a threat is dangerous
+        when P(TTC < ttc_max_s) >= confidence."""
+        p = self.params
+        ttc = p.ttc_params()
+        # A detector's box wider than max_width of the image is more often the whole scene than a
+        # vehicle (FastestDet on the real night-time clip: 0-415 of 426 px): it owns nothing.
+        detected = [
+            t for t in tracks if t.track_id in scale_rates and t.missed == 0 and not self._too_wide(t)
+        ]
+        owner: dict[int, int] = {}
+        for track in tracks:
+            if track.track_id in scale_rates or track.missed != 0:
+                continue
+            owners = [d for d in detected if belongs_to(track.box, d.box)]
+            if owners:
+                smallest = min(owners, key=lambda d: (d.box[2] - d.box[0]) * (d.box[3] - d.box[1]))
+                owner[track.track_id] = smallest.track_id
+        assessments = []
+        streak: dict[int, int] = {}
+        for track in tracks:
+            output = behaviour.get(track.track_id, 0.5)
+            if track.track_id in owner:
+                failed = "fused"
+                assessments.append(self._assessment(track, output, None, failed, 0, None, False, 0.0))
+                continue
+            members = [t for t in tracks if owner.get(t.track_id) == track.track_id]
+            reason, failed, estimate, in_path, confidence, cues = self._judge_threat(
+                track, members, output, behaviour, sigma_a, scale_rates, scale_spread, min_age, ttc
+            )
+            previous = self._previous_streak(track)
+            if reason is None and previous > 0 and in_path and confidence is not None and confidence >= 0.5:
+                # Hysteresis: a threat counting towards the warning goes on counting while its TTC
+                # is more likely than not under ttc_max_s (one frame at 0.89 no longer restarts it:
+                # the rendered stopped lead warned at 1.3 s, not 1.9 s).
+                reason, failed = "ttc", None
+            count = previous + 1 if reason else 0
+            streak[track.track_id] = count
+            assessments.append(
+                self._assessment(track, output, reason, failed, count, estimate, in_path, confidence, cues)
+            )
+        return assessments, streak
+
+    def _judge_threat(
+        self,
+        track: Track,
+        members: list[Track],
+        output: float,
+        behaviour: dict[int, float],
+        sigma_a: float,
+        scale_rates: dict[int, float | None],
+        scale_spread: dict[int, tuple[float, int]],
+        min_age: int,
+        ttc: TTCParams,
+    ) -> tuple[str | None, str | None, RateEstimate | None, bool, float | None, tuple[RateEstimate, ...]]:
+        if track.missed != 0:
+            return None, "unseen", None, False, None, ()
+        if not self._in_gate(track):
+            return None, "gate", None, False, None, ()
+        cues: list[RateEstimate] = []
+        proposed = track.track_id in scale_rates
+        rate = scale_rates.get(track.track_id)
+        if proposed and rate is not None:
+            found = scale_cue(rate, scale_spread.get(track.track_id), ttc)
+            if found is not None:
+                cues.append(found)
+        # Widths only of a foreground box alone: a detector's box width jitters by 1-2 px at 50 m
+        # (its scale change is read from the pixels instead, stages.scale), and the band under a
+        # vehicle widens faster than the vehicle (on the rendered approach, band widths read a TTC
+        # of 0.9-2 s at a true 2.4-3.3 s; their bottoms 2.1-3.1 s). A clipped box has no width.
+        alone = not proposed and not members
+        cues += box_cues(track, self.horizon_row, ttc, width_usable=alone and not self._clipped(track))
+        for member in members:
+            cues += box_cues(member, self.horizon_row, ttc, width_usable=False)
+        estimate = fuse(cues)
+        names = tuple(cues)
+        if estimate is None:
+            return None, "no reading", None, False, None, names
+        # In the path: the box overlaps the straight-ahead corridor now (a hard test: where the box
+        # is, is well measured), and its point of impact is in the corridor with a probability
+        # (where it will be, from its motion, is not), which scales the confidence.
+        in_path = self._in_corridor(track, self.image_width / 2 if self.image_width else None)
+        evidence = looming_evidence(
+            max([output] + [behaviour.get(m.track_id, 0.5) for m in members]), sigma_a
+        )
+        confidence = confidence_under(estimate, ttc.ttc_max_s, evidence, ttc.lgmd_weight)
+        if in_path and self.params.path_centre in ("impact", "both"):
+            confidence *= impact_probability(
+                track,
+                estimate,
+                self._corridor_half_px(track),
+                ttc.impact_window_s,
+                ttc.confidence,
+                self.image_width,
+            )
+        if not in_path:
+            return None, "path", estimate, False, confidence, names
+        if proposed and self._too_wide(track):
+            return None, "too wide", estimate, in_path, confidence, names
+        if confidence >= ttc.confidence:
+            return "ttc", None, estimate, in_path, confidence, names
+        if estimate.rate <= 1.0 / ttc.ttc_max_s:
+            return None, "slow", estimate, in_path, confidence, names
+        return None, "uncertain", estimate, in_path, confidence, names
+
+    @staticmethod
+    def _assessment(
+        track: Track,
+        output: float,
+        reason: str | None,
+        failed: str | None,
+        count: int,
+        estimate: RateEstimate | None,
+        in_path: bool,
+        confidence: float | None,
+        cues: tuple[RateEstimate, ...] = (),
+    ) -> TargetAssessment:
+        return TargetAssessment(
+            track.track_id,
+            track.box,
+            output,
+            track.direction,
+            track.slope,
+            reason,
+            count,
+            estimate.ttc_s if estimate is not None else None,
+            in_path,
+            failed,
+            estimate.ttc_band_s() if estimate is not None else None,
+            confidence,
+            tuple(c.cue for c in cues),
+            tuple(c.rate for c in cues),
+        )
+
     def update(
         self,
         tracks: tuple[Track, ...],
@@ -480,6 +796,7 @@ class CollisionWarner:
         field_spike: bool = False,
         road_cancelled: bool = True,
         scale_rates: dict[int, float | None] | None = None,
+        scale_spread: dict[int, tuple[float, int]] | None = None,
     ) -> CollisionWarning:
         """``behaviour`` maps track id to its network output; ``ffi``/``T_ffi``, the whole field's
         ``membrane_potential`` and whether it spiked, from the LGMD; ``time_s`` the frame's time;
@@ -507,44 +824,22 @@ class CollisionWarner:
         streak: dict[int, int] = {}
         assessments = []
         scale_rates = scale_rates or {}
-        for track in tracks:
+        if "ttc" in p.rules:
+            assessments, streak = self._threats(
+                tracks, behaviour, sigma_a, scale_rates, scale_spread or {}, min_age
+            )
+            tracks_judged: tuple[Track, ...] = ()
+        else:
+            tracks_judged = tracks
+        for track in tracks_judged:
             output = behaviour.get(track.track_id, 0.5)
-            reason = None
-            in_gate = track.missed == 0 and self._in_gate(track)
             proposed = track.track_id in scale_rates
             rate = scale_rates.get(track.track_id)
             # A detector's track is judged once scale_age old, its trends over up to ``trend``.
             window = min(trend, track.age)
-            if proposed:
-                in_path = in_gate and rate is not None and self._towards(track, min_age, rate, window)
-            else:
-                in_path = in_gate and self._towards(track, min_age)
-            if proposed:
-                if (
-                    "scale" in p.rules
-                    and in_path
-                    and rate is not None
-                    and rate > p.expansion_min
-                    and not self._clipped(track)
-                    and not self._too_wide(track)
-                    and track.age >= scale_age
-                    and self._growth_is_significant(track, window)
-                    and self._bottom_descends(track, window)
-                ):
-                    reason = "scale"
-            elif in_gate:
-                if "network" in p.rules and output > sigma_a:
-                    reason = "network"
-                elif (
-                    "motion" in p.rules
-                    and track.age >= min_age
-                    and in_path
-                    and self._growing(track)
-                    and self._closing(track, min_age)
-                    and not self._clipped(track)
-                    and self._growth_is_significant(track, min_age)
-                ):
-                    reason = "motion"
+            reason, failed, in_path = self._judge(
+                track, output, sigma_a, proposed, rate, min_age, scale_age, window
+            )
             count = self._previous_streak(track) + 1 if reason else 0
             streak[track.track_id] = count
             rate = scale_rates.get(track.track_id) if proposed else track.expansion_rate
@@ -560,13 +855,19 @@ class CollisionWarner:
                     count,
                     ttc,
                     in_path,
+                    failed,
                 )
             )
         self._streak = streak
         self._boxes = {t.track_id: t.box for t in tracks}
         warning_ids = tuple(a.track_id for a in assessments if a.dangerous_frames >= hold)
         dangerous = any(a.reason for a in assessments)
-        level = 2 if warning_ids else (1 if dangerous else 0)
+        # Caution: a target dangerous but not yet for long enough, or (the "ttc" rule) an in-path
+        # threat whose TTC is more likely than not under ttc_max_s.
+        caution = dangerous or any(
+            a.in_path and a.confidence is not None and a.confidence >= 0.5 for a in assessments
+        )
+        level = 2 if warning_ids else (1 if caution else 0)
         if "field" in p.rules:
             # The paper's baseline: the network's whole-field output against its threshold.
             self._field_streak = self._field_streak + 1 if field_spike else 0
@@ -583,4 +884,5 @@ class CollisionWarner:
             # approaching vehicle cannot raise its own threshold.
             target = min(0.99, max(0.5, membrane_potential + p.sigma_A_margin))
             self._sigma_a += min(1.0, dt / p.sigma_A_tau_s) * (target - self._sigma_a)
-        return CollisionWarning(level, sigma_a, tuple(assessments), warning_ids)
+        threshold = p.ttc_max_s if "ttc" in p.rules else None
+        return CollisionWarning(level, sigma_a, tuple(assessments), warning_ids, threshold)

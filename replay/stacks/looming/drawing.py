@@ -26,7 +26,7 @@ from stages.looming.proposals import DETECTION_ID_OFFSET, DetectedTargets
 from stages.looming.stabilization import Stabilized
 from stages.looming.targets import Foreground, Regions
 from stages.looming.tracking import TrackingResult
-from stages.looming.warning import CollisionWarning
+from stages.looming.warning import CollisionWarning, TargetAssessment
 from stages.looming.weather import LABELS as WEATHER_LABELS
 from stages.looming.weather import Weather
 
@@ -96,6 +96,16 @@ def _stage_series_styles(rec: rr.RecordingStream, variant: str, stage: str) -> N
         series_style(rec, f"{prefix}/sigma_A", f"{variant} sigma_A", colors=(150, 150, 150))
         series_style(rec, f"{prefix}/max_behaviour", f"{variant} strongest target output")
         series_style(rec, f"{prefix}/ttc", f"{variant} TTC from growth, in-path targets (s)")
+        series_style(rec, f"{prefix}/threat/ttc", f"{variant} most urgent threat's TTC (s)", widths=2.0)
+        for side in ("low", "high"):
+            series_style(
+                rec,
+                f"{prefix}/threat/ttc_{side}",
+                f"{variant} TTC - / + one standard error (s)",
+                colors=(150, 150, 150),
+            )
+        series_style(rec, f"{prefix}/ttc_threshold", f"{variant} warns under (s)", colors=(220, 60, 60))
+        series_style(rec, f"{prefix}/threat/confidence", f"{variant} P(TTC under the threshold)")
     elif stage == "tracking":
         series_style(rec, f"{prefix}/count", f"{variant} live tracks")
     elif stage == "foreground":
@@ -313,6 +323,10 @@ def _(result: CollisionWarning, rec: rr.RecordingStream, prefix: str) -> None:
     # One series, not one per track id: real drives make hundreds of short-lived tracks.
     strongest = max((t.behaviour for t in result.targets), default=0.5)
     log_scalar(rec, f"{prefix}/max_behaviour", strongest)
+    if result.ttc_threshold_s is not None:
+        _log_threats(result, rec, prefix)
+        rec.log(f"{prefix}/state", rr.TextDocument(WARNING_NAMES[result.level]))
+        return
     dangerous = [t for t in result.targets if t.reason]
     rec.log(
         f"{prefix}/boxes",
@@ -324,6 +338,42 @@ def _(result: CollisionWarning, rec: rr.RecordingStream, prefix: str) -> None:
                 + (f" TTC {t.ttc_s:.1f} s" if t.ttc_s is not None and t.reason == "scale" else "")
                 for t in dangerous
             ],
+            radii=2.0,
+        ),
+    )
+    rec.log(f"{prefix}/state", rr.TextDocument(WARNING_NAMES[result.level]))
+
+
+def _threat_label(t: TargetAssessment) -> str:
+    low, high = t.ttc_band_s or (float("inf"), float("inf"))
+    band = f"{low:.1f}-{high:.1f}" if high < TTC_SHOWN_S else f"{low:.1f}+"
+    return f"{target_name(t.track_id)} TTC {t.ttc_s:.1f} s ({band}) p {t.confidence:.2f} " + "+".join(
+        dict.fromkeys(t.cues)
+    )
+
+
+def _log_threats(result: CollisionWarning, rec: rr.RecordingStream, prefix: str) -> None:
+    """The "ttc" rule: the most urgent threat's TTC, its one-sigma band, the threshold and the
+    confidence as series; every in-path threat likely under the threshold boxed and labelled."""
+    assert result.ttc_threshold_s is not None
+    log_scalar(rec, f"{prefix}/ttc_threshold", result.ttc_threshold_s)
+    urgent = result.most_urgent
+    if urgent is not None and urgent.ttc_s is not None and urgent.ttc_band_s is not None:
+        log_scalar(rec, f"{prefix}/threat/ttc", min(urgent.ttc_s, TTC_SHOWN_S))
+        log_scalar(rec, f"{prefix}/threat/ttc_low", min(urgent.ttc_band_s[0], TTC_SHOWN_S))
+        log_scalar(rec, f"{prefix}/threat/ttc_high", min(urgent.ttc_band_s[1], TTC_SHOWN_S))
+        log_scalar(rec, f"{prefix}/threat/confidence", float(urgent.confidence or 0.0))
+    shown = [
+        t
+        for t in result.targets
+        if t.ttc_s is not None and t.in_path and (t.reason or (t.confidence or 0.0) >= 0.5)
+    ]
+    rec.log(
+        f"{prefix}/boxes",
+        xyxy_boxes(
+            [t.box for t in shown],
+            colors=[WARNING_COLOURS[2 if t.track_id in result.warning_ids else 1] for t in shown],
+            labels=[_threat_label(t) for t in shown],
             radii=2.0,
         ),
     )

@@ -45,6 +45,12 @@ SERIES_VIEWS: list[tuple[str, str, tuple[str, ...]]] = [
     ("lgmd", "LGMD membrane potential Y_lob and T_sp", ("membrane_potential", "threshold")),
     ("collision_warning", "Strongest target's network output vs sigma_A", ("max_behaviour", "sigma_A")),
     ("collision_warning", "TTC from the growth of in-path targets (s)", ("ttc",)),
+    (
+        "collision_warning",
+        "Most urgent threat: TTC, one standard error either side, and the threshold (s)",
+        ("threat/ttc", "threat/ttc_low", "threat/ttc_high", "ttc_threshold"),
+    ),
+    ("collision_warning", "Most urgent threat: P(TTC under the threshold)", ("threat/confidence",)),
     ("foreground", "Speed from the road's motion (m/s)", ("road_speed",)),
     ("foreground", "Yaw rate from the road's motion (deg/s, > 0 turning right)", ("road_yaw_rate",)),
     ("stabilization", "Stabilisation: PSNR to previous frame (dB)", ("psnr",)),

@@ -351,7 +351,8 @@ def _detections(params: DetectionsParams, earlier: dict[str, Any]) -> StageRunne
         horizon = ctx.camera.horizon_row() if ctx.camera is not None else None
         by_id = rates.update(now, gray, tracked, columns, horizon)
         scale_rates = {track_id + DETECTION_ID_OFFSET: rate for track_id, rate in by_id.items()}
-        return DetectedTargets(found, offset_ids(tracked), scale_rates)
+        spread = {track_id + DETECTION_ID_OFFSET: value for track_id, value in rates.spread.items()}
+        return DetectedTargets(found, offset_ids(tracked), scale_rates, spread)
 
     return run
 
@@ -423,6 +424,7 @@ def _collision_warning(params: CollisionWarningParams, earlier: dict[str, Any]) 
             field_spike=lgmd.spike,
             road_cancelled=foreground.road_cancelled if foreground is not None else True,
             scale_rates=detected.scale_rates if detected is not None else None,
+            scale_spread=detected.scale_spread if detected is not None else None,
         )
 
     return run
