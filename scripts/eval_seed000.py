@@ -104,8 +104,8 @@ def main() -> int:
             print(f"{variant} {half}: {json.dumps(s)}", flush=True)
             failures.append((variant, half, _failure_rows(probes)))
     for half in ("tuning", "validation"):
-        tables.append(f"**{half.capitalize()} half** ({len(splits.HALVES[half])} clips)\n\n{HEADER}")
-        tables.append("\n".join(_row(v, results[v][half]["summary"]) for v in VARIANTS))  # type: ignore[index]
+        rows = "\n".join(_row(v, results[v][half]["summary"]) for v in VARIANTS)  # type: ignore[index]
+        tables.append(f"**{half.capitalize()} half** ({len(splits.HALVES[half])} clips)\n\n{HEADER}\n{rows}")
     clips_md = ["| clip | half | " + " | ".join(VARIANTS) + " |", "|---|---|" + "---|" * len(VARIANTS)]
     for half in ("tuning", "validation"):
         for path in splits.clips(half):
