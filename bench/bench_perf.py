@@ -58,7 +58,7 @@ from replay.variants import load_variant  # noqa: E402
 
 CLIP = ROOT / "recordings" / "udacity_vehdet_test_video.mcap"
 STACKS = {
-    "looming": ("seed 000", ["original", "improved"]),
+    "looming": ("seed 000", ["original", "improved", "improved_ttc"]),
     "blindspot": ("seed 001", ["bsd_baseline", "bsd_proposed"]),
     "cascade": ("seed 002", ["vj_passive", "vj_active"]),
 }

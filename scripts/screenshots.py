@@ -94,6 +94,14 @@ SHOTS = [
         )
         for n in BEFORE_COLLISION
     ],
+    # Issue 31: improved beside improved_ttc, the most urgent threat's TTC, band and threshold in front.
+    Shot(
+        "seed000_approach_ttc",
+        "synth_approach.mcap",
+        ("improved", "improved_ttc"),
+        partial(collision_frame, before=60),
+        tab="Most urgent threat: TTC, one standard error either side, and the threshold (s)",
+    ),
     Shot("seed001_bsd_highway_ab", "synth_bsd_highway.mcap", ("bsd_baseline", "bsd_proposed"), closing_frame),
     # A car holding the ego's speed in the blind spot: warned by the zone's presence rule.
     Shot(

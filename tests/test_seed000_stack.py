@@ -255,12 +255,86 @@ def test_road_speed_from_the_road_plane(scenario: str, expected_speed: float) ->
     assert np.percentile(errors, 90) < 0.05
 
 
-@pytest.mark.parametrize("scenario", ["receding", "overtaking", "shaky", "cut_in", "rear_view", "foggy"])
+@pytest.mark.parametrize(
+    "scenario", ["receding", "overtaking", "shaky", "cut_in", "rear_view", "foggy", "stop_and_go", "cut_out"]
+)
 @pytest.mark.parametrize("seed", [0, 1])
 def test_improved_stays_silent_on_safe_drives(scenario: str, seed: int) -> None:
     warned, collision, _ = warning_frames(scenario, seed, "improved")
     assert collision is None
     assert warned == [], f"false alarm frames {warned}"
+
+
+# Issue 31's safe drives, rendered after the variants were set (held out): stop-and-go close behind
+# a truck (true TTC over 5 s), a cut-out showing a slower car far ahead (over 12 s), and highway
+# traffic at a steady gap with cars passing on both sides.
+NEW_SAFE_DRIVES = ["stop_and_go", "cut_out", "highway_traffic"]
+
+
+@pytest.mark.parametrize("seed", [0, 1])
+@pytest.mark.parametrize("variant", ["improved", "improved_ttc"])
+def test_highway_traffic_at_a_steady_gap_stays_silent(
+    variant: str, seed: int, request: pytest.FixtureRequest
+) -> None:
+    """The lead car 22-28 m ahead at the ego's speed while a car is passed on the right and another
+    overtakes on the left, both 4-5 m from the camera. improved's motion rule warns on seed 1
+    (31 frames: the lead's foreground box grows as the passing cars' bands join it); the one TTC
+    per threat of improved_ttc reads no closing."""
+    if variant == "improved" and seed == 1:
+        request.applymarker(pytest.mark.xfail(strict=True, reason="improved false-alarms here (issue 31)"))
+    warned, collision, _ = warning_frames("highway_traffic", seed, variant)
+    assert collision is None
+    assert warned == [], f"false alarm frames {warned}"
+
+
+@pytest.mark.parametrize("variant", ["improved", "improved_ttc"])
+@pytest.mark.parametrize("scenario", ["dusk", "glare"])
+def test_dusk_and_a_low_sun_stay_silent(scenario: str, variant: str) -> None:
+    """Following at a steady gap at dusk (a third of daylight's exposure, twice the sensor noise)
+    and into a low sun flickering through trees (replay/synth/lighting.py; rendered after the
+    variants were set)."""
+    warned, collision, _ = warning_frames(scenario, 0, variant)
+    assert collision is None
+    assert warned == [], f"false alarm frames {warned}"
+
+
+@pytest.mark.parametrize("variant", ["improved", "improved_ttc"])
+@pytest.mark.parametrize("lighting", ["dusk", "glare"])
+def test_the_approach_warns_early_at_dusk_and_into_a_low_sun(
+    lighting: str, variant: str, request: pytest.FixtureRequest
+) -> None:
+    """The same light over the approach (seed 1): the warning still comes at a true TTC of
+    1.5-3.5 s. At dusk improved_ttc warns at 0.94 s: FastestDet loses the car for 0.5 s from a
+    TTC of 1.8 s, its new track needs 0.43 s for scale readings, and the bands' bottoms read 0.3 s
+    slow; improved's motion rule sees the band and warns at 2.5 s."""
+    from dataclasses import replace
+
+    if variant == "improved_ttc" and lighting == "dusk":
+        request.applymarker(
+            pytest.mark.xfail(strict=True, reason="improved_ttc warns late at dusk (issue 31)")
+        )
+    scenario = configured("approach", 1, DEFAULT_CONFIG)
+    scenario = replace(
+        scenario, lighting=lighting, noise_sigma=4.0 if lighting == "dusk" else scenario.noise_sigma
+    )
+    assert_early_warning(warning_run(scenario, variant), f"{variant}, approach seed 1, {lighting}")
+
+
+@pytest.mark.parametrize("scenario", ["shaky", "cut_in", *NEW_SAFE_DRIVES[:2]])
+def test_improved_ttc_stays_silent_on_safe_drives(scenario: str) -> None:
+    warned, collision, _ = warning_frames(scenario, 1, "improved_ttc")
+    assert collision is None
+    assert warned == [], f"false alarm frames {warned}"
+
+
+@pytest.mark.parametrize(
+    "config", [DEFAULT_CONFIG, *OTHER_CONFIGS], ids=["640x360", "1280x720", "60fps", "camera1.7m"]
+)
+def test_improved_ttc_warns_early_at_every_resolution_rate_and_height(config: tuple) -> None:
+    """improved_ttc's first warning at a true TTC of 1.5-3.5 s (measured 1.8-2.2 s) on the approach
+    (seed 1) at 640x360 and 1280x720, 30 and 60 fps, the camera at 1.2 and 1.7 m."""
+    run = warning_run(configured("approach", 1, config), "improved_ttc")
+    assert_early_warning(run, f"improved_ttc, approach seed 1 at {config}")
 
 
 CURVES = [

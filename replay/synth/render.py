@@ -14,6 +14,7 @@ from scipy.special import ndtri
 from replay.ground_truth import GroundTruth
 from replay.synth.backdrop import build_panorama
 from replay.synth.background import Footprint, GroundAndSky, Raster
+from replay.synth.lighting import Lighting
 from replay.synth.look import make_look
 from replay.synth.spec import Scenario
 from replay.synth.texture import noise_tile
@@ -168,6 +169,9 @@ def synthesize(scenario: Scenario) -> Iterator[SynthFrame]:
     collision = collision_frame(scenario)
     distorted = view.undistorted is not None
     hood = hood_layer(camera.width, camera.height, scenario.hood_fraction, scenario.seed)
+    light = Lighting(
+        scenario.lighting, camera.width, camera.height, camera.horizon_row(), scenario.seed, scenario.fps
+    )
     for i in range(scenario.n_frames):
         pose = frame_pose(scenario, i)
         cam = frame_camera(camera, pose)
@@ -189,6 +193,7 @@ def synthesize(scenario: Scenario) -> Iterator[SynthFrame]:
         if hood is not None:
             alpha, colour = hood
             image = (image * (1.0 - alpha) + colour * alpha + 0.5).clip(0, 255).astype(np.uint8)
+        image = light.apply(image, i)
         image = add_noise(image, scenario.noise_sigma, scenario.seed, i)
 
         objects = []

@@ -472,6 +472,110 @@ def fcw_pitching(seed: int, n_frames: int | None) -> Scenario:
     )
 
 
+def stop_and_go(seed: int, n_frames: int | None) -> Scenario:
+    """Slow stop-and-go traffic close behind a box truck (the DAD stop-and-go drive, rendered): the
+    ego vehicle creeps at 3-4 m/s; the truck 7-9 m ahead brakes (the gap closes at up to 1.2 m/s),
+    then pulls away; a car creeps alongside in the left lane. The true TTC stays over 4 s."""
+    rng = np.random.default_rng(seed)
+    ahead = truck(
+        rng,
+        1,
+        gap_m=float(rng.uniform(7.0, 9.0)),
+        rel_speed_mps=-float(rng.uniform(0.9, 1.2)),
+        speed_change=SpeedChange(
+            start_s=float(rng.uniform(1.2, 1.8)),
+            duration_s=1.5,
+            target_rel_speed_mps=float(rng.uniform(1.0, 1.5)),
+        ),
+    )
+    beside = car(rng, 2, gap_m=float(rng.uniform(4.0, 6.0)), rel_speed_mps=0.3, lateral_m=-3.5)
+    return Scenario(
+        "stop_and_go",
+        seed=seed,
+        n_frames=_frames(n_frames, 150),
+        ego_speed_mps=float(rng.uniform(3.0, 4.0)),
+        vehicles=(ahead, beside),
+    )
+
+
+def cut_out(seed: int, n_frames: int | None) -> Scenario:
+    """The lead car 15-18 m ahead moves into the right lane (a cut-out) and shows a slower car 40-50 m
+    ahead, closing at 2-3 m/s (a true TTC over 13 s)."""
+    rng = np.random.default_rng(seed)
+    lead = car(
+        rng,
+        1,
+        gap_m=float(rng.uniform(15.0, 18.0)),
+        rel_speed_mps=0.0,
+        lane_change=LaneChange(start_s=float(rng.uniform(1.0, 1.5)), duration_s=2.5, target_lateral_m=3.5),
+    )
+    slower = car(rng, 2, gap_m=float(rng.uniform(40.0, 50.0)), rel_speed_mps=-float(rng.uniform(2.0, 3.0)))
+    return Scenario(
+        "cut_out", seed=seed, n_frames=_frames(n_frames, 150), ego_speed_mps=22.0, vehicles=(lead, slower)
+    )
+
+
+def highway_traffic(seed: int, n_frames: int | None) -> Scenario:
+    """Highway traffic at a steady gap: the lead car 22-28 m ahead at the ego's speed, a car in the
+    right lane that the ego vehicle passes, and one overtaking from behind in the left lane."""
+    rng = np.random.default_rng(seed)
+    lead = car(rng, 1, gap_m=float(rng.uniform(22.0, 28.0)), rel_speed_mps=0.0)
+    passed = car(
+        rng,
+        2,
+        gap_m=float(rng.uniform(12.0, 16.0)),
+        rel_speed_mps=-float(rng.uniform(2.5, 3.5)),
+        lateral_m=3.5,
+    )
+    passing = car(
+        rng,
+        3,
+        gap_m=-float(rng.uniform(8.0, 12.0)),
+        rel_speed_mps=float(rng.uniform(3.0, 4.0)),
+        lateral_m=-3.5,
+    )
+    return Scenario(
+        "highway_traffic",
+        seed=seed,
+        n_frames=_frames(n_frames, 180),
+        ego_speed_mps=27.0,
+        vehicles=(lead, passed, passing),
+    )
+
+
+def dusk(seed: int, n_frames: int | None) -> Scenario:
+    """Following at a steady gap at dusk (``replay.synth.lighting``): the lead car 18-24 m ahead at
+    the ego's speed, a truck in the right lane being passed; the sensor's gain doubles its noise."""
+    rng = np.random.default_rng(seed)
+    lead = car(rng, 1, gap_m=float(rng.uniform(18.0, 24.0)), rel_speed_mps=0.0)
+    slow = truck(rng, 2, gap_m=float(rng.uniform(30.0, 40.0)), rel_speed_mps=-1.5, lateral_m=3.5)
+    return Scenario(
+        "dusk",
+        seed=seed,
+        n_frames=_frames(n_frames, 150),
+        ego_speed_mps=20.0,
+        vehicles=(lead, slow),
+        lighting="dusk",
+        noise_sigma=4.0,
+    )
+
+
+def glare(seed: int, n_frames: int | None) -> Scenario:
+    """Following at a steady gap into a low sun that flickers through roadside trees
+    (``replay.synth.lighting``): the lead car 20-26 m ahead, a car overtaking slowly on the left."""
+    rng = np.random.default_rng(seed)
+    lead = car(rng, 1, gap_m=float(rng.uniform(20.0, 26.0)), rel_speed_mps=0.0)
+    passing = car(rng, 2, gap_m=-float(rng.uniform(6.0, 9.0)), rel_speed_mps=2.0, lateral_m=-3.5)
+    return Scenario(
+        "glare",
+        seed=seed,
+        n_frames=_frames(n_frames, 150),
+        ego_speed_mps=20.0,
+        vehicles=(lead, passing),
+        lighting="glare",
+    )
+
+
 SCENARIOS: dict[str, Callable[[int, int | None], Scenario]] = {
     "approach": approach,
     "stopped_lead": stopped_lead,
@@ -491,6 +595,11 @@ SCENARIOS: dict[str, Callable[[int, int | None], Scenario]] = {
     "bsd_receding": bsd_receding,
     "bsd_overtake": bsd_overtake,
     "fcw_pitching": fcw_pitching,
+    "stop_and_go": stop_and_go,
+    "cut_out": cut_out,
+    "highway_traffic": highway_traffic,
+    "dusk": dusk,
+    "glare": glare,
 }
 
 

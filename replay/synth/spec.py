@@ -127,6 +127,8 @@ class Scenario:
     # the image height it covers at the centre (0 = none). It is fixed to the camera, so it does not
     # move with shake or ego motion; it is not in the ground truth (it occludes what is under it).
     hood_fraction: float = 0.0
+    # Light that is not weather (replay.synth.lighting): "day", "dusk" or "glare" (a low sun ahead).
+    lighting: str = "day"
     start_ns: int = DEFAULT_START_NS
     # Ground-truth lane polylines start this far from the camera (a wide rear camera sees the road
     # from about 1 m; 3 m suits a windscreen camera).
@@ -145,6 +147,8 @@ class Scenario:
             raise ValueError(f"hood_fraction must be in [0, 0.5), got {self.hood_fraction}")
         if self.noise_sigma < 0:
             raise ValueError(f"noise_sigma must be >= 0, got {self.noise_sigma}")
+        if self.lighting not in ("day", "dusk", "glare"):
+            raise ValueError(f"lighting must be 'day', 'dusk' or 'glare', got {self.lighting!r}")
         if not 0.0 < self.lane_truth_near_m < 80.0:
             raise ValueError(f"lane_truth_near_m must be in (0, 80), got {self.lane_truth_near_m}")
         if self.ego_lane_change is not None:

@@ -32,6 +32,7 @@ FCW confirmation test asks for an alert by TTC 2.0-2.4 s, so ``ttc_max_s`` = 2.4
 
 from __future__ import annotations
 
+import functools
 import math
 from dataclasses import dataclass
 
@@ -81,9 +82,11 @@ class RateEstimate:
         return low, high
 
 
+@functools.lru_cache(maxsize=256)
 def _t_widening(observations: int, confidence: float) -> float:
     """Student's t quantile over the normal one at ``confidence``, for a line fitted to
-    ``observations`` points (n - 2 degrees of freedom)."""
+    ``observations`` points (n - 2 degrees of freedom). Cached: scipy's quantile costs ~0.1 ms,
+    and a frame asks it for every cue."""
     from scipy import stats  # scipy.stats costs ~0.3 s to import: not before the first frame needs it
 
     dof = max(observations - 2, 1)

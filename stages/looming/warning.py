@@ -282,7 +282,7 @@ TEST_ORDER = {
         "trend",
         "descent",
     ),
-    "ttc": ("unseen", "fused", "gate", "no reading", "path", "too wide", "slow", "uncertain"),
+    "ttc": ("unseen", "fused", "gate", "path", "no reading", "too wide", "slow", "uncertain"),
 }
 
 
@@ -675,7 +675,7 @@ class CollisionWarner:
             output = behaviour.get(track.track_id, 0.5)
             if track.track_id in owner:
                 failed = "fused"
-                assessments.append(self._assessment(track, output, None, failed, 0, None, False, 0.0))
+                assessments.append(self._assessment(track, output, None, failed, 0, False, None))
                 continue
             members = [t for t in tracks if owner.get(t.track_id) == track.track_id]
             reason, failed, estimate, in_path, confidence, cues = self._judge_threat(
@@ -690,7 +690,18 @@ class CollisionWarner:
             count = previous + 1 if reason else 0
             streak[track.track_id] = count
             assessments.append(
-                self._assessment(track, output, reason, failed, count, estimate, in_path, confidence, cues)
+                self._assessment(
+                    track,
+                    output,
+                    reason,
+                    failed,
+                    count,
+                    in_path,
+                    estimate.ttc_s if estimate is not None else None,
+                    estimate,
+                    confidence,
+                    cues,
+                )
             )
         return assessments, streak
 
@@ -710,6 +721,12 @@ class CollisionWarner:
             return None, "unseen", None, False, None, ()
         if not self._in_gate(track):
             return None, "gate", None, False, None, ()
+        # In the path: the box overlaps the straight-ahead corridor now (a hard test: where the box
+        # is, is well measured; asked first, it spares the fits of every target beside the road),
+        # and its point of impact is in the corridor with a probability (where it will be, from its
+        # motion, is not), which scales the confidence.
+        if not self._in_corridor(track, self.image_width / 2 if self.image_width else None):
+            return None, "path", None, False, None, ()
         cues: list[RateEstimate] = []
         proposed = track.track_id in scale_rates
         rate = scale_rates.get(track.track_id)
@@ -729,15 +746,11 @@ class CollisionWarner:
         names = tuple(cues)
         if estimate is None:
             return None, "no reading", None, False, None, names
-        # In the path: the box overlaps the straight-ahead corridor now (a hard test: where the box
-        # is, is well measured), and its point of impact is in the corridor with a probability
-        # (where it will be, from its motion, is not), which scales the confidence.
-        in_path = self._in_corridor(track, self.image_width / 2 if self.image_width else None)
         evidence = looming_evidence(
             max([output] + [behaviour.get(m.track_id, 0.5) for m in members]), sigma_a
         )
         confidence = confidence_under(estimate, ttc.ttc_max_s, evidence, ttc.lgmd_weight)
-        if in_path and self.params.path_centre in ("impact", "both"):
+        if self.params.path_centre in ("impact", "both"):
             confidence *= impact_probability(
                 track,
                 estimate,
@@ -746,15 +759,13 @@ class CollisionWarner:
                 ttc.confidence,
                 self.image_width,
             )
-        if not in_path:
-            return None, "path", estimate, False, confidence, names
         if proposed and self._too_wide(track):
-            return None, "too wide", estimate, in_path, confidence, names
+            return None, "too wide", estimate, True, confidence, names
         if confidence >= ttc.confidence:
-            return "ttc", None, estimate, in_path, confidence, names
+            return "ttc", None, estimate, True, confidence, names
         if estimate.rate <= 1.0 / ttc.ttc_max_s:
-            return None, "slow", estimate, in_path, confidence, names
-        return None, "uncertain", estimate, in_path, confidence, names
+            return None, "slow", estimate, True, confidence, names
+        return None, "uncertain", estimate, True, confidence, names
 
     @staticmethod
     def _assessment(
@@ -763,11 +774,13 @@ class CollisionWarner:
         reason: str | None,
         failed: str | None,
         count: int,
-        estimate: RateEstimate | None,
         in_path: bool,
-        confidence: float | None,
+        ttc_s: float | None,
+        estimate: RateEstimate | None = None,
+        confidence: float | None = None,
         cues: tuple[RateEstimate, ...] = (),
     ) -> TargetAssessment:
+        """One target's verdict; ``estimate``, ``confidence`` and ``cues`` from the "ttc" rule."""
         return TargetAssessment(
             track.track_id,
             track.box,
@@ -776,7 +789,7 @@ class CollisionWarner:
             track.slope,
             reason,
             count,
-            estimate.ttc_s if estimate is not None else None,
+            ttc_s,
             in_path,
             failed,
             estimate.ttc_band_s() if estimate is not None else None,
@@ -844,20 +857,7 @@ class CollisionWarner:
             streak[track.track_id] = count
             rate = scale_rates.get(track.track_id) if proposed else track.expansion_rate
             ttc = 1.0 / rate if rate is not None and rate > 0 else None
-            assessments.append(
-                TargetAssessment(
-                    track.track_id,
-                    track.box,
-                    output,
-                    track.direction,
-                    track.slope,
-                    reason,
-                    count,
-                    ttc,
-                    in_path,
-                    failed,
-                )
-            )
+            assessments.append(self._assessment(track, output, reason, failed, count, in_path, ttc))
         self._streak = streak
         self._boxes = {t.track_id: t.box for t in tracks}
         warning_ids = tuple(a.track_id for a in assessments if a.dangerous_frames >= hold)
