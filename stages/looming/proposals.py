@@ -30,8 +30,8 @@ class DetectedTargets:
     # Per live track id: the median scale-change rate ln(s) / dt of its last readings, per second
     # (1 / TTC), or None while it has too few.
     scale_rates: dict[int, float | None] = field(default_factory=dict)
-    # Per track with a rate: the standard error of that median, per second, and the readings it
-    # is the median of (``ScaleRates.spread``): how far one can trust it.
+    # Per track with a rate: how far that median may be off, per second, and the readings it is
+    # the median of (``ScaleRates.spread``, ``reading_error``).
     scale_spread: dict[int, tuple[float, int]] = field(default_factory=dict)
 
 
@@ -61,7 +61,7 @@ def offset_ids(result: TrackingResult, offset: int = DETECTION_ID_OFFSET) -> Tra
     )
 
 
-def median_standard_error(values: np.ndarray) -> float:
+def reading_error(values: np.ndarray) -> float:
     """How far the median of a track's readings may be off: their spread, 1.4826 times the median
     absolute deviation (one wild reading does not widen it), not divided by sqrt(n). Successive
     readings are a frame apart over the same 1/3 s baseline, so five of them are about one
@@ -104,7 +104,7 @@ class ScaleRates:
         self.inset = inset
         self._recent: deque[tuple[float, np.ndarray]] = deque()
         self._history: dict[int, deque[tuple[float, float]]] = {}  # (time, rate) per track
-        # Per track with a rate after the last update: (standard error of the median, readings).
+        # Per track with a rate after the last update: (``reading_error``, readings).
         self.spread: dict[int, tuple[float, int]] = {}
 
     def update(
@@ -144,7 +144,7 @@ class ScaleRates:
             values = np.array([rate for _, rate in history])
             rates[track.track_id] = float(np.median(values)) if len(history) >= self.min_readings else None
             if rates[track.track_id] is not None:
-                self.spread[track.track_id] = (median_standard_error(values), len(values))
+                self.spread[track.track_id] = (reading_error(values), len(values))
         for track_id in tracking.dropped_ids:
             self._history.pop(track_id, None)
         self._recent.append((time_s, gray))

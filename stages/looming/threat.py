@@ -6,7 +6,7 @@ band the road-plane foreground leaves below a vehicle's ground contact, ``stages
 or a foreground track alone. Each cue gives the rate 1 / TTC with a standard error:
 
 - **scale**: the median of the detector track's scale-change readings (``stages.scale``, Dagan et
-  al. 2004), its error from their spread (``median_standard_error``). A reading is ln(s) / dt over
+  al. 2004), its error from their spread (``reading_error``). A reading is ln(s) / dt over
   ``scale_baseline_s``, the rate half a baseline back; it is brought to now under constant
   closing speed (1 / TTC_now = r / (1 - r lag)).
 - **width** and **bottom**: a box's width, and its bottom row's distance below the horizon, are
