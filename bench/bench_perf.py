@@ -25,6 +25,8 @@ from __future__ import annotations
 
 import argparse
 import dataclasses
+import io
+import re
 import statistics
 import sys
 import time
@@ -390,7 +392,58 @@ def main() -> int:
     parser.add_argument("--sizes", nargs="+", default=["1280x720", "640x480"])
     parser.add_argument("--stacks", nargs="+", default=list(STACKS), choices=list(STACKS))
     parser.add_argument("--no-end-to-end", action="store_true", help="skip the replay run part")
+    parser.add_argument(
+        "--readme",
+        action="store_true",
+        help="write this run's output into README.md (between <!-- perf:begin/end -->) and "
+        "docs/results/perf.md: the figures there are this bench's, never typed",
+    )
     args = parser.parse_args()
+    if args.readme:
+        captured = io.StringIO()
+        sys.stdout = _Tee(sys.__stdout__, captured)
+        try:
+            return _run(args)
+        finally:
+            sys.stdout = sys.__stdout__
+            _write_figures(captured.getvalue(), " ".join(sys.argv[1:]))
+    return _run(args)
+
+
+class _Tee(io.TextIOBase):
+    """Writes to the terminal and to a buffer."""
+
+    def __init__(self, *streams: Any) -> None:
+        self.streams = streams
+
+    def write(self, text: str) -> int:
+        for stream in self.streams:
+            stream.write(text)
+        return len(text)
+
+    def flush(self) -> None:
+        for stream in self.streams:
+            stream.flush()
+
+
+def _write_figures(output: str, arguments: str) -> None:
+    """This run's output, verbatim, into docs/results/perf.md and the README's perf block."""
+    command = f".venv/bin/python bench/bench_perf.py {arguments}".strip()
+    block = f"Written by `{command}` ({time.strftime('%Y-%m-%d')}):\n\n```text\n{output.strip()}\n```"
+    (ROOT / "docs" / "results" / "perf.md").write_text(f"# Speed: bench/bench_perf.py\n\n{block}\n")
+    readme = ROOT / "README.md"
+    text = readme.read_text()
+    if "<!-- perf:begin -->" in text:
+        text = re.sub(
+            r"<!-- perf:begin -->.*?<!-- perf:end -->",
+            lambda _: f"<!-- perf:begin -->\n{block}\n<!-- perf:end -->",
+            text,
+            flags=re.S,
+        )
+        readme.write_text(text)
+
+
+def _run(args: argparse.Namespace) -> int:
     print(f"{CLIP.name}, {args.frames} frames (forward then backward), {psutil.cpu_count()} cores")
     for size_text in args.sizes:
         width, height = (int(v) for v in size_text.split("x"))
