@@ -34,7 +34,7 @@ import cv2
 import numpy as np
 import pytest
 import tomli_w
-from hypothesis import HealthCheck, given, settings
+from hypothesis import HealthCheck, assume, given, settings
 from hypothesis import strategies as st
 
 from replay.camera_files import load_camera_file
@@ -842,6 +842,29 @@ def _export(path: Path) -> Any:
     return export_run(path, path.with_name("out.mcap"))
 
 
+def rerun_reader_survives(path: Path) -> bool:
+    """Does rerun-sdk's own reader get through ``path`` without killing the process? On some
+    damaged files rr.chunk.RrdReader(...).stream().collect() aborts (a native abort in rerun-sdk
+    0.41, not an exception: no Python code can turn it into an error; seen once in a few hundred
+    examples). Read once in a forked child: where rerun itself dies, there is nothing of ours to
+    test, and the example is left out."""
+    pid = os.fork()
+    if pid == 0:  # the child: read, then leave without running any of pytest's exit handlers
+        try:
+            import warnings
+
+            import rerun as rr
+
+            with warnings.catch_warnings():
+                warnings.simplefilter("ignore")
+                rr.chunk.RrdReader(str(path)).stream().collect()
+        except BaseException:  # noqa: BLE001 - a Python error is ours to test, in the parent
+            pass
+        os._exit(0)
+    _, status = os.waitpid(pid, 0)
+    return not os.WIFSIGNALED(status)
+
+
 @given(edits=mutations, random=st.none() | st.binary(max_size=512), export=st.booleans())
 def test_damaged_rrd_for_eval_and_export(
     small_rrd: Path, edits: list[Mutation], random: bytes | None, export: bool
@@ -849,4 +872,5 @@ def test_damaged_rrd_for_eval_and_export(
     data = random if random is not None else mutate(small_rrd.read_bytes(), edits)
     with scratch() as folder:
         path = _write(folder, "run.rrd", data)
+        assume(rerun_reader_survives(path))
         check_loader(_export if export else _eval, path, f"rrd ({'export' if export else 'eval'}) {edits}")
